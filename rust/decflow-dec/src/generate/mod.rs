@@ -1,0 +1,9 @@
+//! Shape generators for tests and examples.
+//!
+//! * [`surfaces`] — embedded meshes (connectivity + positions): icosphere, torus of
+//!   revolution, flat grid, flat disk; faces CCW seen from outside / from +z.
+//! * [`complexes`] — abstract simplicial complexes with known homology: triangulated
+//!   torus, Klein bottle, projective plane, spheres, balls, and 1→4 subdivision.
+
+pub mod complexes;
+pub mod surfaces;

@@ -1,0 +1,231 @@
+//! Triangle-mesh *connectivity* (the topological half of the DEC split, [conv §1]).
+//!
+//! A [`TriangleMesh`] holds a vertex count and faces `[i, j, k]` (0-based, file
+//! order) — no positions: metric functions take `positions: &[[f64; 3]]` separately.
+//!
+//! **Edge numbering** ([conv §3], identical to the DDG fixtures and geometry-central):
+//! walk the faces in order and, inside face (i, j, k), the halfedges i→j, j→k, k→i.
+//! An edge gets the next index the first time its unordered pair appears; its
+//! orientation `edges[e] = [tail, head]` is that first halfedge.
+//! `face_edges[f][n] = (e, s)` for the n-th halfedge of f, with s = +1 when the halfedge
+//! runs tail→head of `edges[e]`, −1 otherwise.
+//!
+//! Derived incidences (vertex→faces, edge→faces, vertex→edges) are computed on the
+//! first request and cached (`OnceCell`).
+//!
+//! Faces with a repeated vertex index (e.g. `[a, a, b]`) are *kept* (diagnostics
+//! reports them as degenerate); the pair (a, a) becomes a self-loop edge whose d₀
+//! row is zero, so d₁·d₀ = 0 still holds exactly.
+
+use std::cell::OnceCell;
+use std::collections::HashMap;
+use std::fmt;
+
+/// Why a face list was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MeshError {
+    /// Face `face` uses vertex `vertex` ≥ `n_vertices`.
+    VertexOutOfRange { face: usize, vertex: u32, n_vertices: usize },
+    /// More than u32::MAX − 1 vertices or edges.
+    TooLarge,
+}
+
+impl fmt::Display for MeshError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MeshError::VertexOutOfRange { face, vertex, n_vertices } => write!(
+                f,
+                "face {face} uses vertex {vertex} but the mesh has {n_vertices} vertices"
+            ),
+            MeshError::TooLarge => write!(f, "mesh too large for 32-bit indices"),
+        }
+    }
+}
+
+impl std::error::Error for MeshError {}
+
+/// Compressed adjacency lists: `items[ptr[i]..ptr[i+1]]` belong to element i.
+#[derive(Clone, Debug, Default)]
+pub struct Adjacency {
+    ptr: Vec<usize>,
+    items: Vec<u32>,
+}
+
+impl Adjacency {
+    fn build(n: usize, pairs: impl Iterator<Item = (u32, u32)> + Clone) -> Self {
+        let mut ptr = vec![0usize; n + 1];
+        for (a, _) in pairs.clone() {
+            ptr[a as usize + 1] += 1;
+        }
+        for i in 0..n {
+            ptr[i + 1] += ptr[i];
+        }
+        let mut fill = ptr.clone();
+        let mut items = vec![0u32; ptr[n]];
+        for (a, b) in pairs {
+            items[fill[a as usize]] = b;
+            fill[a as usize] += 1;
+        }
+        Adjacency { ptr, items }
+    }
+    /// Items adjacent to element `i` (increasing order of the source list).
+    pub fn get(&self, i: usize) -> &[u32] {
+        &self.items[self.ptr[i]..self.ptr[i + 1]]
+    }
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.ptr.len() - 1
+    }
+    /// True when there are no elements.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Connectivity {
+    vertex_faces: Adjacency,
+    edge_faces: Adjacency,
+    vertex_edges: Adjacency,
+}
+
+/// Triangle-mesh connectivity with DDG edge numbering (module docs).
+#[derive(Clone, Debug)]
+pub struct TriangleMesh {
+    n_vertices: usize,
+    faces: Vec<[u32; 3]>,
+    edges: Vec<[u32; 2]>,
+    face_edges: Vec<[(u32, i8); 3]>,
+    cache: OnceCell<Connectivity>,
+}
+
+impl TriangleMesh {
+    /// Builds the connectivity; numbers the edges ([conv §3]). Linear expected time.
+    ///
+    /// Errors: [`MeshError::VertexOutOfRange`], [`MeshError::TooLarge`].
+    pub fn new(n_vertices: usize, faces: Vec<[u32; 3]>) -> Result<Self, MeshError> {
+        if n_vertices >= u32::MAX as usize || faces.len() >= (u32::MAX as usize) / 3 {
+            return Err(MeshError::TooLarge);
+        }
+        for (fi, f) in faces.iter().enumerate() {
+            if let Some(&v) = f.iter().find(|&&v| v as usize >= n_vertices) {
+                return Err(MeshError::VertexOutOfRange { face: fi, vertex: v, n_vertices });
+            }
+        }
+        let mut index: HashMap<u64, u32> = HashMap::with_capacity(faces.len() * 3 / 2 + 1);
+        let mut edges: Vec<[u32; 2]> = Vec::with_capacity(faces.len() * 3 / 2 + 1);
+        let mut face_edges = Vec::with_capacity(faces.len());
+        for f in &faces {
+            let mut fe = [(0u32, 1i8); 3];
+            for n in 0..3 {
+                let (a, b) = (f[n], f[(n + 1) % 3]);
+                let key = ((a.min(b) as u64) << 32) | a.max(b) as u64;
+                let e = *index.entry(key).or_insert_with(|| {
+                    edges.push([a, b]);
+                    (edges.len() - 1) as u32
+                });
+                let s = if edges[e as usize][0] == a { 1 } else { -1 };
+                fe[n] = (e, s);
+            }
+            face_edges.push(fe);
+        }
+        Ok(TriangleMesh { n_vertices, faces, edges, face_edges, cache: OnceCell::new() })
+    }
+
+    /// Number of vertices (including unreferenced ones).
+    pub fn n_vertices(&self) -> usize {
+        self.n_vertices
+    }
+    /// Number of edges.
+    pub fn n_edges(&self) -> usize {
+        self.edges.len()
+    }
+    /// Number of faces.
+    pub fn n_faces(&self) -> usize {
+        self.faces.len()
+    }
+    /// Faces `[i, j, k]`, in input order.
+    pub fn faces(&self) -> &[[u32; 3]] {
+        &self.faces
+    }
+    /// `edges[e] = [tail, head]` ([conv §3]).
+    pub fn edges(&self) -> &[[u32; 2]] {
+        &self.edges
+    }
+    /// `face_edges[f] = [(e, s); 3]` for halfedges i→j, j→k, k→i ([conv §3]).
+    pub fn face_edges(&self) -> &[[(u32, i8); 3]] {
+        &self.face_edges
+    }
+    /// Index of the edge joining `a` and `b` (either order), by scanning the faces
+    /// around `a` (uses the cached incidences).
+    pub fn edge_between(&self, a: u32, b: u32) -> Option<usize> {
+        if a as usize >= self.n_vertices || b as usize >= self.n_vertices {
+            return None;
+        }
+        self.vertex_edges(a as usize).iter().map(|&e| e as usize).find(|&e| {
+            let [t, h] = self.edges[e];
+            (t == a && h == b) || (t == b && h == a)
+        })
+    }
+
+    fn conn(&self) -> &Connectivity {
+        self.cache.get_or_init(|| {
+            let vf = self
+                .faces
+                .iter()
+                .enumerate()
+                .flat_map(|(fi, f)| f.iter().map(move |&v| (v, fi as u32)));
+            let ef = self
+                .face_edges
+                .iter()
+                .enumerate()
+                .flat_map(|(fi, fe)| fe.iter().map(move |&(e, _)| (e, fi as u32)));
+            let ve = self.edges.iter().enumerate().flat_map(|(ei, &[t, h])| {
+                let second = if t != h { Some((h, ei as u32)) } else { None };
+                std::iter::once((t, ei as u32)).chain(second)
+            });
+            let mut edge_faces = Adjacency::build(self.edges.len(), ef);
+            // a face listing the same edge twice (repeated vertex) appears once
+            dedup_lists(&mut edge_faces);
+            let mut vertex_faces = Adjacency::build(self.n_vertices, vf);
+            dedup_lists(&mut vertex_faces);
+            Connectivity {
+                vertex_faces,
+                edge_faces,
+                vertex_edges: Adjacency::build(self.n_vertices, ve),
+            }
+        })
+    }
+    /// Faces containing vertex `v` (each once, increasing). Cached.
+    pub fn vertex_faces(&self, v: usize) -> &[u32] {
+        self.conn().vertex_faces.get(v)
+    }
+    /// Faces containing edge `e` (each once, increasing). Cached.
+    pub fn edge_faces(&self, e: usize) -> &[u32] {
+        self.conn().edge_faces.get(e)
+    }
+    /// Edges incident to vertex `v` (increasing). Cached.
+    pub fn vertex_edges(&self, v: usize) -> &[u32] {
+        self.conn().vertex_edges.get(v)
+    }
+    /// Number of faces containing each edge.
+    pub fn edge_face_counts(&self) -> Vec<usize> {
+        (0..self.n_edges()).map(|e| self.edge_faces(e).len()).collect()
+    }
+}
+
+fn dedup_lists(a: &mut Adjacency) {
+    let mut ptr = vec![0usize; a.ptr.len()];
+    let mut items = Vec::with_capacity(a.items.len());
+    for i in 0..a.len() {
+        let start = items.len();
+        for &x in a.get(i) {
+            if !items[start..].contains(&x) {
+                items.push(x);
+            }
+        }
+        ptr[i + 1] = items.len();
+    }
+    a.ptr = ptr;
+    a.items = items;
+}

@@ -1,0 +1,22 @@
+//! decflow-wasm: the thin wasm-bindgen facade over `decflow-kernels`.
+//!
+//! Rules: typed arrays and numbers in and out, no logic here beyond converting types and errors.
+//! Every fallible call returns `Result<_, JsError>` with the kernel's message. A Rust panic cannot
+//! unwind on wasm32, so a panic hook records its message; the JS wrapper (`web/wasm/kernels.ts`,
+//! `cli/wasm.mjs`) reads it with `takeLastPanic()` and throws an `Error` carrying it.
+
+mod bench;
+mod mesh;
+mod panic;
+
+pub use bench::*;
+pub use mesh::*;
+pub use panic::*;
+
+use wasm_bindgen::prelude::*;
+
+/// Version of the kernels crate compiled into this module.
+#[wasm_bindgen(js_name = kernelsVersion)]
+pub fn kernels_version() -> String {
+    decflow_kernels::KERNELS_VERSION.to_string()
+}

@@ -1,0 +1,60 @@
+//! Mesh data crossing the boundary: positions as Float64Array (xyz), faces as Uint32Array.
+
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+pub struct MeshData {
+    positions: Vec<f64>,
+    faces: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl MeshData {
+    /// Vertex positions, xyz interleaved.
+    #[wasm_bindgen(getter)]
+    pub fn positions(&self) -> Vec<f64> {
+        self.positions.clone()
+    }
+    /// Triangles, three vertex indices each.
+    #[wasm_bindgen(getter)]
+    pub fn faces(&self) -> Vec<u32> {
+        self.faces.clone()
+    }
+    #[wasm_bindgen(getter, js_name = vertexCount)]
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len() / 3
+    }
+    #[wasm_bindgen(getter, js_name = faceCount)]
+    pub fn face_count(&self) -> usize {
+        self.faces.len() / 3
+    }
+}
+
+impl MeshData {
+    pub fn from_parts(positions: &[[f64; 3]], faces: &[[u32; 3]]) -> Self {
+        MeshData {
+            positions: positions.iter().flatten().copied().collect(),
+            faces: faces.iter().flatten().copied().collect(),
+        }
+    }
+}
+
+/// A unit icosphere with `level` subdivisions (level 0 = icosahedron), faces outward CCW.
+#[wasm_bindgen]
+pub fn icosphere(level: u32) -> Result<MeshData, JsError> {
+    if level > 8 {
+        return Err(JsError::new("icosphere level must be at most 8 (655362 vertices)"));
+    }
+    let (p, f) = decflow_kernels::shapes::icosphere(level);
+    Ok(MeshData::from_parts(&p, &f))
+}
+
+/// The bumpy blob of `shapes::bumpy_sphere` (level ≤ 8).
+#[wasm_bindgen(js_name = bumpySphere)]
+pub fn bumpy_sphere(level: u32, amplitude: f64) -> Result<MeshData, JsError> {
+    if level > 8 || !amplitude.is_finite() {
+        return Err(JsError::new("bumpySphere: level must be at most 8 and amplitude finite"));
+    }
+    let (p, f) = decflow_kernels::shapes::bumpy_sphere(level, amplitude);
+    Ok(MeshData::from_parts(&p, &f))
+}

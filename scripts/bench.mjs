@@ -1,0 +1,45 @@
+// `npm run bench [-- --reps N --filter TEXT]`: every named case natively (cargo, release) and in
+// WASM under Node, repeated; prints a table of medians and the WASM/native ratio, plus machine info.
+import { spawn } from 'node:child_process';
+import { cpus, totalmem } from 'node:os';
+import { join } from 'node:path';
+import { bootstrap } from './bootstrap.mjs';
+import { buildWasm } from './build-wasm.mjs';
+import { ROOT, RUST, log } from './lib.mjs';
+
+const passthrough = process.argv.slice(2);
+
+function collect(cmd, args, opts) {
+  return new Promise((ok, fail) => {
+    const child = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'inherit'], ...opts });
+    let out = '';
+    child.stdout.on('data', (d) => (out += d));
+    child.on('exit', (code) => (code === 0 ? ok(out) : fail(new Error(`${cmd} exited with ${code}`))));
+  });
+}
+const parse = (out) => out.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l));
+
+await bootstrap();
+await buildWasm({ only: 'decflow-wasm' });
+log('native cases (cargo run --release -p decflow-bench)');
+const native = parse(await collect('cargo', ['run', '--quiet', '--release', '-p', 'decflow-bench', '--', ...passthrough], { cwd: RUST }));
+log('wasm cases (node bench/wasm-runner.mjs)');
+const wasm = parse(await collect(process.execPath, [join(ROOT, 'bench', 'wasm-runner.mjs'), ...passthrough], { cwd: ROOT }));
+
+const fmt = (ms) => (ms === undefined ? '—' : ms < 1 ? `${(ms * 1000).toFixed(1)} µs` : `${ms.toFixed(2)} ms`);
+const rows = native.map((n) => {
+  const w = wasm.find((x) => x.name === n.name);
+  return [n.name, fmt(n.median_ms), fmt(w?.median_ms), w ? (w.median_ms / n.median_ms).toFixed(2) : '—', String(n.reps)];
+});
+const head = ['case', 'native median', 'wasm median', 'wasm/native', 'reps'];
+const widths = head.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
+const line = (r) => '| ' + r.map((c, i) => c.padEnd(widths[i])).join(' | ') + ' |';
+console.log(`\nmachine: ${cpus()[0]?.model ?? 'unknown cpu'} × ${cpus().length}, ${(totalmem() / 2 ** 30).toFixed(0)} GiB, node ${process.version}`);
+console.log(line(head));
+console.log('|' + widths.map((w) => '-'.repeat(w + 2)).join('|') + '|');
+for (const r of rows) console.log(line(r));
+const checks = native.filter((n) => { const w = wasm.find((x) => x.name === n.name); return w && Math.abs(w.checksum - n.checksum) > 1e-9 * (1 + Math.abs(n.checksum)); });
+if (checks.length) {
+  console.error(`checksum mismatch between native and wasm: ${checks.map((c) => c.name).join(', ')}`);
+  process.exit(1);
+}

@@ -1,0 +1,20 @@
+// `npm run build`: a static site in dist/ with relative asset URLs (works under any sub-path).
+import { join } from 'node:path';
+import { bootstrap } from './bootstrap.mjs';
+import { buildWasm } from './build-wasm.mjs';
+import { ROOT, log, must } from './lib.mjs';
+
+export async function buildSite(opts = {}) {
+  await buildWasm({ optimize: opts.optimize ?? !process.argv.includes('--fast') });
+  await must(join(ROOT, 'node_modules', '.bin', 'vite'), ['build', '--logLevel', 'warn']);
+  log('static site written to dist/');
+}
+
+if (process.argv[1] && process.argv[1].endsWith('build.mjs')) {
+  bootstrap()
+    .then(() => buildSite())
+    .catch((e) => {
+      log(e.message);
+      process.exit(1);
+    });
+}

@@ -1,0 +1,37 @@
+// A static file server for dist/ (used by the e2e tests): serves the site at `/` and again under a
+// sub-path (`/course/notes/decflow/`) to prove that every asset URL is relative. Loopback only.
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer } from 'node:http';
+import { extname, join, normalize, resolve } from 'node:path';
+import { ROOT } from './lib.mjs';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript',
+  '.css': 'text/css', '.wasm': 'application/wasm', '.json': 'application/json', '.svg': 'image/svg+xml',
+  '.png': 'image/png', '.obj': 'text/plain; charset=utf-8', '.md': 'text/markdown; charset=utf-8',
+};
+export const SUB_PATH = '/course/notes/decflow/';
+
+export function startStaticServer({ dir = join(ROOT, 'dist'), port = 4173, host = '127.0.0.1' } = {}) {
+  const root = resolve(dir);
+  const server = createServer((req, res) => {
+    let path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    if (path.startsWith(SUB_PATH)) path = '/' + path.slice(SUB_PATH.length);
+    if (path.endsWith('/')) path += 'index.html';
+    const file = normalize(join(root, path));
+    if (!file.startsWith(root) || !existsSync(file) || !statSync(file).isFile()) {
+      res.writeHead(404, { 'content-type': 'text/plain' });
+      res.end(`not found: ${path}`);
+      return;
+    }
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    createReadStream(file).pipe(res);
+  });
+  return new Promise((ok) => server.listen(port, host, () => ok(server)));
+}
+
+if (process.argv[1] && process.argv[1].endsWith('serve-static.mjs')) {
+  const port = Number(process.env.PORT ?? 4173);
+  await startStaticServer({ port });
+  process.stderr.write(`[decflow] serving dist/ on http://127.0.0.1:${port}/ and ${SUB_PATH}\n`);
+}

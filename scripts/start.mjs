@@ -1,0 +1,26 @@
+// `npm start`: install what is missing, build the wasm, serve the app with Vite and print the URL.
+import { spawn } from 'node:child_process';
+import { join } from 'node:path';
+import { bootstrap } from './bootstrap.mjs';
+import { buildWasm } from './build-wasm.mjs';
+import { ROOT, log } from './lib.mjs';
+
+const t0 = Date.now();
+try {
+  await bootstrap();
+  await buildWasm();
+} catch (e) {
+  log(e.message);
+  process.exit(1);
+}
+const port = process.env.PORT ?? '5173';
+const host = process.env.HOST ?? '127.0.0.1';
+log(`ready in ${((Date.now() - t0) / 1000).toFixed(1)} s: open http://${host}:${port}/`);
+const vite = spawn(join(ROOT, 'node_modules', '.bin', 'vite'), ['--host', host, '--port', port, '--strictPort'], {
+  stdio: 'inherit',
+  cwd: ROOT,
+});
+const stop = () => vite.kill('SIGTERM');
+process.on('SIGINT', stop);
+process.on('SIGTERM', stop);
+vite.on('exit', (code) => process.exit(code ?? 0));

@@ -1,0 +1,28 @@
+/// <reference types="vitest/config" />
+import { resolve } from 'node:path';
+import { readFileSync } from 'node:fs';
+import { defineConfig } from 'vite';
+
+const pkg = JSON.parse(readFileSync(resolve(import.meta.dirname, 'package.json'), 'utf8'));
+
+// The app lives in web/; public/ holds static assets the project generates itself.
+// base './' makes every asset URL relative, so dist/ works when a course page hosts it under any path.
+export default defineConfig({
+  root: resolve(import.meta.dirname, 'web'),
+  publicDir: resolve(import.meta.dirname, 'public'),
+  base: './',
+  build: {
+    outDir: resolve(import.meta.dirname, 'dist'),
+    emptyOutDir: true,
+    target: 'es2022',
+    assetsInlineLimit: 0,
+  },
+  worker: { format: 'es' },
+  define: { __APP_VERSION__: JSON.stringify(pkg.version) },
+  server: { fs: { allow: [resolve(import.meta.dirname)] } },
+  test: {
+    root: import.meta.dirname,
+    include: ['tests/unit/**/*.test.ts'],
+    environment: 'node',
+  },
+});

@@ -1,0 +1,25 @@
+// Loads the kernels wasm once (shared by every lab) and turns Rust panics into JS Errors with the
+// panic message, so no bare "unreachable executed" ever reaches the page.
+import init, * as k from '../pkg/kernels/decflow_wasm.js';
+import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
+
+export type Kernels = typeof k;
+let loading: Promise<Kernels> | undefined;
+
+export function loadKernels(): Promise<Kernels> {
+  loading ??= init({ module_or_path: wasmUrl }).then(() => k);
+  return loading;
+}
+
+/** Run a kernel call; a trap (Rust panic) becomes an Error carrying the panic message. */
+export function guard<T>(what: string, f: () => T): T {
+  try {
+    return f();
+  } catch (e) {
+    if (e instanceof WebAssembly.RuntimeError) {
+      const msg = k.takeLastPanic() ?? e.message;
+      throw new Error(`${what} failed inside the kernels: ${msg}`);
+    }
+    throw e;
+  }
+}
