@@ -14,6 +14,8 @@
 //! `docs/conventions.md`; doc comments below cite its sections as `[conv §n]`.
 //! No function returns NaN or ±∞ ([conv §7], degenerate triangles).
 
+#![allow(clippy::needless_range_loop)] // index loops are intentional in the numeric code
+
 pub mod cells;
 pub mod chain;
 pub mod complex;

@@ -6,10 +6,12 @@
 //! `cli/wasm.mjs`) reads it with `takeLastPanic()` and throws an `Error` carrying it.
 
 mod bench;
+mod curves;
 mod mesh;
 mod panic;
 
 pub use bench::*;
+pub use curves::*;
 pub use mesh::*;
 pub use panic::*;
 
