@@ -2,7 +2,7 @@
 //! generated shapes and the benchmark cases. Pure functions over plain data; no web dependencies.
 
 pub use decflow_curves as curves;
-// pub use decflow_dec as dec;
+pub use decflow_dec as dec;
 
 pub mod bench;
 pub mod shapes;

@@ -7,11 +7,13 @@
 
 mod bench;
 mod curves;
+mod dec;
 mod mesh;
 mod panic;
 
 pub use bench::*;
 pub use curves::*;
+pub use dec::*;
 pub use mesh::*;
 pub use panic::*;
 
