@@ -69,12 +69,10 @@ test('dragging rotates the view and the wheel zooms', async ({ page }) => {
 test('with neither WebGPU nor WebGL the page shows a readable message, not a blank canvas', async ({ page }) => {
   await page.addInitScript(() => {
     Object.defineProperty(Navigator.prototype, 'gpu', { get: () => undefined, configurable: true });
-    const orig = HTMLCanvasElement.prototype.getContext;
-    // @ts-expect-error narrowing the overloads is not the point here
-    HTMLCanvasElement.prototype.getContext = function (kind: string, ...rest: unknown[]) {
-      if (/webgl|webgpu/.test(kind)) return null;
-      // @ts-expect-error pass-through
-      return orig.call(this, kind, ...rest);
+    const proto = HTMLCanvasElement.prototype as unknown as { getContext: (kind: string, ...rest: unknown[]) => unknown };
+    const orig = proto.getContext;
+    proto.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
+      return /webgl|webgpu/.test(kind) ? null : orig.call(this, kind, ...rest);
     };
   });
   await page.goto('./#/surfaces');

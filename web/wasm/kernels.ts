@@ -4,6 +4,7 @@ import init, * as k from '../pkg/kernels/decflow_wasm.js';
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 
 export type Kernels = typeof k;
+export type { Mesh, MeshData } from '../pkg/kernels/decflow_wasm.js';
 let loading: Promise<Kernels> | undefined;
 
 export function loadKernels(): Promise<Kernels> {

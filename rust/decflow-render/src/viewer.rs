@@ -315,7 +315,7 @@ impl Viewer {
         let eye = self.camera.eye();
         let to_eye = (eye - self.camera.target).normalize_or_zero();
         let right = Vec3::Y.cross(to_eye).normalize_or_zero();
-        let light = (to_eye + right * 0.5 + Vec3::Y * 0.6).normalize_or_zero();
+        let light = (to_eye * 0.6 + right * 0.8 + Vec3::Y * 0.9).normalize_or_zero();
         let globals = Globals {
             view_proj: self.camera.view_proj(aspect).to_cols_array_2d(),
             eye: [eye.x, eye.y, eye.z, 1.0],

@@ -58,3 +58,14 @@ pub fn bumpy_sphere(level: u32, amplitude: f64) -> Result<MeshData, JsError> {
     let (p, f) = decflow_kernels::shapes::bumpy_sphere(level, amplitude);
     Ok(MeshData::from_parts(&p, &f))
 }
+
+/// A torus of revolution (centre radius `big_r`, tube radius `r`, `nu` × `nv` quads split in two).
+#[wasm_bindgen(js_name = torusMesh)]
+pub fn torus_mesh(big_r: f64, r: f64, nu: usize, nv: usize) -> Result<MeshData, JsError> {
+    if nu.saturating_mul(nv) > 4_000_000 {
+        return Err(JsError::new("torusMesh: at most 4M vertices"));
+    }
+    let (mesh, p) = decflow_kernels::dec::generate::surfaces::torus(big_r, r, nu, nv)
+        .ok_or_else(|| JsError::new("torusMesh: need 0 < r < R and nu, nv ≥ 3"))?;
+    Ok(MeshData::from_parts(&p, mesh.faces()))
+}

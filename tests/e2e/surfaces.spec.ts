@@ -1,0 +1,102 @@
+// Surfaces lab: examples, OBJ files by picker and by drag-and-drop, the info panel, highlighting,
+// and bad input that leaves the previous mesh in place.
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { pixelDiff, pixelStats } from './pixels';
+
+const SHARED = join(import.meta.dirname, '..', '..', '..', 'shared', 'meshes');
+
+async function ready(page: Page) {
+  const canvas = page.locator('#surface-viewport canvas');
+  await expect(page.locator('#surface-viewport')).toHaveAttribute('data-ready', 'true');
+  await expect.poll(async () => Number(await canvas.getAttribute('data-frames'))).toBeGreaterThan(0);
+  return canvas;
+}
+
+async function frameAfter(page: Page, action: () => Promise<void>) {
+  const canvas = page.locator('#surface-viewport canvas');
+  const n = Number(await canvas.getAttribute('data-frames'));
+  await action();
+  await expect.poll(async () => Number(await canvas.getAttribute('data-frames'))).toBeGreaterThan(n);
+}
+
+/** Drop a file onto the lab the way a browser does: a drop event carrying a DataTransfer. */
+async function dropFile(page: Page, name: string, text: string) {
+  await page.evaluate(
+    ([name, text]) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], name, { type: 'text/plain' }));
+      const target = document.getElementById('lab-surfaces')!;
+      target.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      target.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    [name, text],
+  );
+}
+
+// A fan of three triangles on the edge 1–2 (non-manifold) plus a clean far-away triangle.
+const NON_MANIFOLD = `v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nv 3 0 0\nv 4 0 0\nv 3.5 1 0
+f 1 2 3\nf 2 1 4\nf 1 2 5\nf 6 7 8\n`;
+
+test('the default example is drawn and its topology shown', async ({ page }) => {
+  await page.goto('./#/surfaces');
+  await ready(page);
+  const info = page.locator('#mesh-info');
+  await expect(info.locator('[data-info="betti"]')).toHaveText('1 0 1');
+  await expect(info.locator('[data-info="euler"]')).toHaveText('2');
+  await expect(info.locator('[data-info="genus"]')).toHaveText('0');
+  await expect(info.locator('.problems')).toContainText('no problems');
+});
+
+test('the torus example has Betti numbers (1, 2, 1) and genus 1', async ({ page }) => {
+  await page.goto('./#/surfaces');
+  const canvas = await ready(page);
+  const before = await canvas.screenshot();
+  await frameAfter(page, () => page.selectOption('#surface-example', 'torus'));
+  await expect(page.locator('#mesh-info [data-info="betti"]')).toHaveText('1 2 1');
+  await expect(page.locator('#mesh-info [data-info="genus"]')).toHaveText('1');
+  expect(pixelDiff(before, await canvas.screenshot())).toBeGreaterThan(0.02);
+});
+
+test('an OBJ from the file picker: problems are listed and highlighted in the viewer', async ({ page }) => {
+  await page.goto('./#/surfaces');
+  const canvas = await ready(page);
+  await frameAfter(page, () =>
+    page.locator('#lab-surfaces input[type=file]').setInputFiles({ name: 'fan.obj', mimeType: 'text/plain', buffer: Buffer.from(NON_MANIFOLD) }),
+  );
+  await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh', 'fan.obj');
+  await expect(page.locator('#mesh-info [data-info="manifold"]')).toHaveText('no');
+  await expect(page.locator('#mesh-info [data-info="components"]')).toHaveText('2');
+  const problem = page.locator('#mesh-info [data-problem="non_manifold_edges"]');
+  await expect(problem).toContainText('1 non-manifold edge');
+  const plain = await canvas.screenshot();
+  await frameAfter(page, () => problem.locator('button').click());
+  const marked = await canvas.screenshot();
+  expect(pixelDiff(plain, marked)).toBeGreaterThan(0.002);
+});
+
+test('a malformed OBJ names the line and keeps the previous mesh', async ({ page }) => {
+  await page.goto('./#/surfaces');
+  const canvas = await ready(page);
+  const before = await canvas.screenshot();
+  await dropFile(page, 'broken.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n');
+  await expect(page.locator('#surface-message')).toContainText('line 3');
+  await expect(page.locator('#surface-message')).toContainText('broken.obj');
+  await expect(page.locator('#mesh-info [data-info="betti"]')).toHaveText('1 0 1');
+  expect(pixelStats(await canvas.screenshot()).covered).toBeGreaterThan(0.05);
+  expect(pixelDiff(before, await canvas.screenshot())).toBeLessThan(0.01);
+});
+
+test('a shared mesh dropped onto the page (skips without ../shared)', async ({ page }) => {
+  const file = join(SHARED, 'suzanne.obj');
+  test.skip(!existsSync(file), '../shared/meshes not present');
+  await page.goto('./#/surfaces');
+  await ready(page);
+  await frameAfter(page, () => dropFile(page, 'suzanne.obj', readFileSync(file, 'utf8')));
+  await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh', 'suzanne.obj');
+  await expect(page.locator('#mesh-info [data-info="components"]')).toHaveText('3');
+  await expect(page.locator('#mesh-info [data-info="boundary_loops"]')).toHaveText('4');
+  await expect(page.locator('#mesh-info [data-problem="duplicate_faces"]')).toContainText('1 duplicate');
+  expect(pixelStats(await page.locator('#surface-viewport canvas').screenshot()).covered).toBeGreaterThan(0.03);
+});

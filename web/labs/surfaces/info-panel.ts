@@ -1,0 +1,62 @@
+// Mesh info panel: V/E/F, χ, genus, Betti numbers, components, boundary loops, and the problems
+// found, each with a button that highlights its simplices in the viewer.
+import { PROBLEM_LABELS, type MeshInfo, type MeshProblem } from './mesh-info';
+
+export function renderInfoPanel(
+  el: HTMLElement,
+  title: string,
+  info: MeshInfo,
+  onHighlight: (p: MeshProblem | null) => void,
+): void {
+  el.replaceChildren();
+  const h = document.createElement('h3');
+  h.textContent = title;
+  const dl = document.createElement('dl');
+  const row = (k: string, v: string, key: string) => {
+    const dt = document.createElement('dt');
+    dt.textContent = k;
+    const dd = document.createElement('dd');
+    dd.textContent = v;
+    dd.dataset.info = key;
+    dl.append(dt, dd);
+  };
+  row('V / E / F', `${info.vertices} / ${info.edges} / ${info.faces}`, 'counts');
+  row('χ', String(info.euler_characteristic), 'euler');
+  row('genus', info.genus === null ? '—' : String(info.genus), 'genus');
+  row('Betti β₀ β₁ β₂', info.betti.join(' '), 'betti');
+  row('components', String(info.components), 'components');
+  row('boundary loops', String(info.boundary_loops), 'boundary_loops');
+  row('manifold', info.manifold ? 'yes' : 'no', 'manifold');
+  row('oriented', info.consistently_oriented ? 'consistently' : 'no', 'oriented');
+  el.append(h, dl);
+  const list = document.createElement('ul');
+  list.className = 'problems';
+  if (info.problems.length === 0) {
+    const li = document.createElement('li');
+    li.textContent = 'no problems found';
+    li.className = 'ok';
+    list.append(li);
+  }
+  for (const p of info.problems) {
+    const li = document.createElement('li');
+    li.dataset.problem = p.kind;
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = 'highlight';
+    b.addEventListener('click', () => {
+      const on = li.classList.toggle('active');
+      list.querySelectorAll('li.active').forEach((x) => x !== li && x.classList.remove('active'));
+      onHighlight(on ? p : null);
+    });
+    const span = document.createElement('span');
+    span.textContent = `${p.count} ${PROBLEM_LABELS[p.kind] ?? p.kind.replace(/_/g, ' ')}`;
+    li.append(span, b);
+    list.append(li);
+  }
+  el.append(list);
+  if (info.warnings > 0) {
+    const w = document.createElement('p');
+    w.textContent = `${info.warnings} OBJ line(s) ignored (unsupported statements)`;
+    el.append(w);
+  }
+}
