@@ -2,6 +2,7 @@
 //! time exactly the same code. Set-up is untimed; `run` is one timed iteration.
 
 use crate::curves::{presets, IsometricFlow, IsometricMode, Polygon, PositionFlow};
+use crate::dec;
 use nalgebra::DVector;
 use nalgebra_sparse::{CooMatrix, CscMatrix};
 
@@ -21,6 +22,12 @@ pub struct Case {
 pub static CASES: &[Case] = &[
     Case { name: "spmv graph-laplacian icosphere-5 (10k V)", setup: || Box::new(Spmv::new(5)) },
     Case { name: "spmv graph-laplacian icosphere-7 (164k V)", setup: || Box::new(Spmv::new(7)) },
+    Case { name: "dec d0+d1 torus 100k F", setup: || Box::new(DecCase::new(DecOp::Exterior)) },
+    Case { name: "dec hodge stars torus 100k F", setup: || Box::new(DecCase::new(DecOp::Hodge)) },
+    Case { name: "dec cotan laplacian torus 100k F", setup: || Box::new(DecCase::new(DecOp::Cotan)) },
+    Case { name: "dec betti numbers (from faces) torus 100k F", setup: || Box::new(DecCase::new(DecOp::Betti)) },
+    Case { name: "dec diagnostics torus 100k F", setup: || Box::new(DecCase::new(DecOp::Diagnose)) },
+    Case { name: "dec obj parse torus 100k F", setup: || Box::new(DecCase::new(DecOp::ObjParse)) },
     Case { name: "curve positions step 1k", setup: || Box::new(CurveStep::positions(1_000)) },
     Case { name: "curve positions step 10k", setup: || Box::new(CurveStep::positions(10_000)) },
     Case { name: "curve positions step 100k", setup: || Box::new(CurveStep::positions(100_000)) },
@@ -31,6 +38,62 @@ pub static CASES: &[Case] = &[
     Case { name: "curve isometric-closed step 10k", setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::ConstrainedClosed)) },
     Case { name: "curve isometric-closed step 100k", setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::ConstrainedClosed)) },
 ];
+
+/// DEC core operations on a 250 × 200 torus of revolution (50k vertices, 100k faces).
+struct DecCase {
+    op: DecOp,
+    mesh: dec::TriangleMesh,
+    p: Vec<[f64; 3]>,
+    obj: String,
+}
+
+enum DecOp {
+    Exterior,
+    Hodge,
+    Cotan,
+    Betti,
+    Diagnose,
+    ObjParse,
+}
+
+impl DecCase {
+    fn new(op: DecOp) -> Self {
+        let (mesh, p) = dec::generate::surfaces::torus(1.0, 0.4, 250, 200).expect("torus");
+        let obj = if matches!(op, DecOp::ObjParse) { dec::obj::write_obj(&p, mesh.faces()) } else { String::new() };
+        DecCase { op, mesh, p, obj }
+    }
+}
+
+impl Bench for DecCase {
+    fn run(&mut self) -> f64 {
+        use dec::operators::{exterior, hodge, laplacian};
+        let (m, p) = (&self.mesh, &self.p);
+        match self.op {
+            DecOp::Exterior => (exterior::d0(m).nnz() + exterior::d1(m).nnz()) as f64,
+            DecOp::Hodge => {
+                let s0 = hodge::star0_diag(m, p, hodge::DualArea::Barycentric).expect("star0");
+                let s1 = hodge::star1_diag(m, p).expect("star1");
+                let s2 = hodge::star2_diag(m, p).expect("star2");
+                s0[0] + s1[0] + s2[0]
+            }
+            DecOp::Cotan => laplacian::cotan_laplacian(m, p).expect("cotan").values()[0],
+            DecOp::Betti => {
+                // From the faces: build the edges, ∂1 = d0ᵀ and ∂2 = d1ᵀ, then the ranks mod p.
+                let fresh = dec::TriangleMesh::new(m.n_vertices(), m.faces().to_vec()).expect("mesh");
+                let f = [fresh.n_vertices(), fresh.n_edges(), fresh.n_faces()];
+                let b1 = exterior::d0_int(&fresh).transpose();
+                let b2 = exterior::d1_int(&fresh).transpose();
+                let b = dec::homology::betti_from_boundaries(&f, &[b1, b2]);
+                (b[0] * 100 + b[1] * 10 + b[2]) as f64
+            }
+            DecOp::Diagnose => {
+                let fresh = dec::TriangleMesh::new(m.n_vertices(), m.faces().to_vec()).expect("mesh");
+                dec::diagnostics::diagnose(&fresh, Some(p)).euler_characteristic as f64
+            }
+            DecOp::ObjParse => dec::obj::read_obj_str(&self.obj).expect("obj").faces.len() as f64,
+        }
+    }
+}
 
 /// One step of a curve flow on a noisy circle of n points. The flow is rebuilt from the initial
 /// curve every 50 steps so that the timed work stays representative (no convergence to a circle).

@@ -61,9 +61,12 @@ export function thinness(xy: ArrayLike<number>): number {
   return Math.sqrt(lo / hi);
 }
 
-/** Canvas (CSS px, y down) → lab coordinates: centred, y up, the shorter side spanning [−1, 1]. */
+/** Half the span of lab coordinates across the drawing canvas's shorter side (presets fit inside). */
+export const LAB_HALF_SPAN = 1.6;
+
+/** Canvas (CSS px, y down) → lab coordinates: centred, y up, the shorter side spanning ±LAB_HALF_SPAN. */
 export function canvasToLab(px: ArrayLike<number>, width: number, height: number): Float64Array {
-  const s = Math.min(width, height) / 2;
+  const s = Math.min(width, height) / (2 * LAB_HALF_SPAN);
   const out = new Float64Array(px.length);
   for (let i = 0; i < px.length; i += 2) {
     out[i] = (px[i] - width / 2) / s;
