@@ -188,6 +188,37 @@ impl Mesh {
         .to_string())
     }
 
+    /// One operator as typed-array triplets: `d0`, `d1`, `hodge0`, `hodge1`, `hodge2` (diagonal
+    /// matrices), their inverses `hodge0_inv`… and `laplacian` (PSD cotan), `umbrella`,
+    /// `scale_umbrella`. Row-major order.
+    pub fn operator(&self, name: &str) -> Result<Triplets, JsError> {
+        let (m, p) = (&self.mesh, &self.positions);
+        let bary = hodge::DualArea::Barycentric;
+        let mat = match name {
+            "d0" => exterior::d0(m),
+            "d1" => exterior::d1(m),
+            "hodge0" => hodge::star0(m, p, bary).map_err(err)?,
+            "hodge1" => hodge::star1(m, p).map_err(err)?,
+            "hodge2" => hodge::star2(m, p).map_err(err)?,
+            "hodge0_inv" => hodge::star0_inv(m, p, bary).map_err(err)?,
+            "hodge1_inv" => hodge::star1_inv(m, p).map_err(err)?,
+            "hodge2_inv" => hodge::star2_inv(m, p).map_err(err)?,
+            "laplacian" => laplacian::cotan_laplacian(m, p).map_err(err)?,
+            "umbrella" => laplacian::umbrella_laplacian(m),
+            "scale_umbrella" => laplacian::scale_dependent_laplacian(m, p).map_err(err)?,
+            other => return Err(JsError::new(&format!("unknown operator '{other}'"))),
+        };
+        let mut t: Vec<(usize, usize, f64)> = mat.triplet_iter().map(|(i, j, v)| (i, j, *v)).collect();
+        t.sort_by_key(|&(i, j, _)| (i, j));
+        Ok(Triplets {
+            nrows: mat.nrows(),
+            ncols: mat.ncols(),
+            rows: t.iter().map(|x| x.0 as u32).collect(),
+            cols: t.iter().map(|x| x.1 as u32).collect(),
+            values: t.iter().map(|x| x.2).collect(),
+        })
+    }
+
     /// Write as OBJ text at full precision.
     #[wasm_bindgen(js_name = toObj)]
     pub fn to_obj(&self) -> String {
@@ -218,4 +249,32 @@ pub fn complex_json(sizes: &[u32], vertices: &[u32]) -> Result<String, JsError> 
         "betti": cx.betti_numbers(),
     })
     .to_string())
+}
+
+/// A sparse matrix as triplets (typed arrays).
+#[wasm_bindgen]
+pub struct Triplets {
+    #[wasm_bindgen(readonly)]
+    pub nrows: usize,
+    #[wasm_bindgen(readonly)]
+    pub ncols: usize,
+    rows: Vec<u32>,
+    cols: Vec<u32>,
+    values: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl Triplets {
+    #[wasm_bindgen(getter)]
+    pub fn rows(&self) -> Vec<u32> {
+        self.rows.clone()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn cols(&self) -> Vec<u32> {
+        self.cols.clone()
+    }
+    #[wasm_bindgen(getter)]
+    pub fn values(&self) -> Vec<f64> {
+        self.values.clone()
+    }
 }

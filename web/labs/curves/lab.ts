@@ -1,15 +1,200 @@
-// Curves lab (shell): the panel that the curve flows fill in.
+// Curves lab: draw a closed curve (or pick a preset) and watch the positions flow and the two
+// isometric flows side by side, in step. Wiring only: state in ./state, one concept per module.
+import { formatHash, parseHash } from '../../app/router';
 import type { Kernels } from '../../wasm/kernels';
+import { Controls } from './controls';
+import './curves.css';
+import { curvesJson, curvesSvg, download } from './export';
+import { Panel } from './panel';
+import { FlowRunner } from './runner';
+import { FLOWS, type CurveSource, type Settings } from './settings';
+import { SketchPad } from './sketch';
+import { curvePoints, shapeFromStroke } from './source';
+import { createStore, type LabState } from './state';
+import { readParams, writeParams } from './url';
 
 export interface CurvesLab {
   show(): void;
 }
 
-export function createCurvesLab(root: HTMLElement, _kernels: Kernels): CurvesLab {
+const PLOT_INTERVAL_MS = 120;
+const URL_DEBOUNCE_MS = 200;
+
+function errorText(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}
+
+function sameCurve(a: Pick<LabState, 'source' | 'settings'>, b: Pick<LabState, 'source' | 'settings'>): boolean {
+  return writeParams(a.source, a.settings).toString() === writeParams(b.source, b.settings).toString();
+}
+
+export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab {
+  root.classList.add('curves-lab');
   const title = document.createElement('h2');
   title.textContent = 'Curves';
   const hint = document.createElement('p');
-  hint.textContent = 'Draw a closed curve and compare the positions flow with the isometric flows in curvature space.';
+  hint.textContent =
+    'Draw a closed curve (or pick one) and compare the positions flow with the isometric flows in curvature space, unconstrained and constrained to stay closed.';
   root.append(title, hint);
-  return { show() {} };
+
+  const store = createStore();
+  const controls = new Controls(root, {
+    preset: (name) => load({ kind: 'preset', name }, store.get().settings),
+    settings: (patch) => {
+      const s = store.get();
+      if (patch.n !== undefined && patch.n !== s.settings.n) load(s.source, { ...s.settings, ...patch });
+      else store.setSettings(patch);
+    },
+    play: () => store.set({ playing: !store.get().playing }),
+    step: () => {
+      store.set({ playing: false });
+      advance(1, true);
+    },
+    reset: () => {
+      store.set({ playing: false });
+      start(initial);
+    },
+    export: (kind) => exportCurves(kind),
+  });
+  const message = document.createElement('p');
+  message.id = 'curve-message';
+  message.className = 'curve-message';
+  message.setAttribute('role', 'alert');
+  message.hidden = true;
+  root.append(message);
+
+  const grid = document.createElement('div');
+  grid.className = 'curves-grid';
+  root.append(grid);
+  const drawCell = document.createElement('section');
+  drawCell.className = 'curve-panel draw-panel';
+  const drawTitle = document.createElement('h3');
+  drawTitle.textContent = 'Draw a closed curve';
+  const drawBox = document.createElement('div');
+  drawBox.className = 'curve-view';
+  const drawHint = document.createElement('p');
+  drawHint.className = 'draw-hint';
+  drawHint.textContent = 'Mouse, finger or pen: one stroke, closed on release, resampled to the point count.';
+  drawCell.append(drawTitle, drawBox, drawHint);
+  grid.append(drawCell);
+  const sketch = new SketchPad(drawBox, (stroke) => {
+    try {
+      load({ kind: 'sketch', shape: shapeFromStroke(kernels, stroke) }, store.get().settings);
+    } catch (e) {
+      store.set({ message: errorText(e) });
+    }
+  });
+  const panels = FLOWS.map((f) => new Panel(grid, f));
+
+  let initial: Float64Array = new Float64Array();
+  let raf = 0;
+  let lastPlot = 0;
+  let fps = { frames: 0, since: 0 };
+  let ready = false;
+  let urlTimer: ReturnType<typeof setTimeout> | undefined;
+
+  /** All three panels restart from `points`. */
+  function start(points: Float64Array): void {
+    for (const p of panels) {
+      p.runner?.free();
+      p.attach(new FlowRunner(kernels, p.flow, points));
+    }
+  }
+
+  /** Make the curve of `source` with `settings.n` points and restart; on failure keep everything and say why. */
+  function load(source: CurveSource, settings: Settings): boolean {
+    try {
+      const points = curvePoints(kernels, source, settings.n);
+      initial = points;
+      sketch.setCurve(points);
+      start(points);
+      store.set({ source, settings, message: undefined });
+      return true;
+    } catch (e) {
+      store.set({ message: errorText(e) });
+      return false;
+    }
+  }
+
+  function advance(count: number, plots: boolean): void {
+    const s = store.get().settings;
+    for (const p of panels) p.runner!.advance(count, p.flow === 'positions' ? s.posFrac : s.isoTau);
+    for (const p of panels) p.render(plots);
+  }
+
+  function tick(now: number): void {
+    raf = 0;
+    if (!store.get().playing || root.hidden) return;
+    const plots = now - lastPlot >= PLOT_INTERVAL_MS;
+    if (plots) lastPlot = now;
+    advance(store.get().settings.stepsPerFrame, plots);
+    fps.frames++;
+    if (now - fps.since >= 500) {
+      const rate = fps.since > 0 ? (1000 * fps.frames) / (now - fps.since) : 0;
+      root.dataset.fps = rate.toFixed(1);
+      controls.fps.textContent = rate > 0 ? `${rate.toFixed(0)} fps` : '';
+      fps = { frames: 0, since: now };
+    }
+    if (panels.every((p) => p.runner!.error !== undefined)) {
+      store.set({ playing: false });
+      for (const p of panels) p.render(true);
+      return;
+    }
+    raf = requestAnimationFrame(tick);
+  }
+
+  function writeUrl(): void {
+    urlTimer = undefined;
+    const route = parseHash(location.hash);
+    if (route.lab !== 'curves') return;
+    const s = store.get();
+    const hash = formatHash({ lab: 'curves', params: writeParams(s.source, s.settings) });
+    if (location.hash !== hash) history.replaceState(history.state, '', hash);
+  }
+
+  function exportCurves(kind: 'svg' | 'json'): void {
+    const curves = panels.map((p) => ({ flow: p.flow, step: p.runner!.report.step, initial, points: p.runner!.current() }));
+    const s = store.get();
+    if (kind === 'svg') download(curvesSvg(curves), 'decflow-curves.svg', 'image/svg+xml');
+    else {
+      const source = s.source.kind === 'preset' ? s.source.name : 'drawn';
+      download(curvesJson(curves, { source, settings: s.settings }), 'decflow-curves.json', 'application/json');
+    }
+  }
+
+  store.subscribe((s, prev) => {
+    controls.sync(s);
+    message.hidden = s.message === undefined;
+    message.textContent = s.message ?? '';
+    root.dataset.playing = String(s.playing);
+    if (ready && (s.source !== prev.source || s.settings !== prev.settings)) {
+      clearTimeout(urlTimer);
+      urlTimer = setTimeout(writeUrl, URL_DEBOUNCE_MS);
+    }
+    if (s.playing && !prev.playing) {
+      fps = { frames: 0, since: 0 };
+      if (raf === 0) raf = requestAnimationFrame(tick);
+    }
+  });
+
+  // The first curve: from the link when it is a curves link, else the defaults.
+  const first = parseHash(location.hash);
+  const fromLink = readParams(first.lab === 'curves' ? first.params : new URLSearchParams());
+  if (!load(fromLink.source, fromLink.settings)) load({ kind: 'preset', name: 'star' }, fromLink.settings);
+  if (fromLink.problems.length > 0) store.set({ message: fromLink.problems.join('; ') });
+  ready = true;
+
+  return {
+    show() {
+      const params = parseHash(location.hash).params;
+      const s = store.get();
+      if ([...params.keys()].length > 0) {
+        const u = readParams(params);
+        if (!sameCurve(u, s)) load(u.source, u.settings);
+        if (u.problems.length > 0) store.set({ message: u.problems.join('; ') });
+      }
+      for (const p of panels) p.render(true);
+      if (store.get().playing && raf === 0) raf = requestAnimationFrame(tick);
+    },
+  };
 }

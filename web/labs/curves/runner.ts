@@ -53,7 +53,7 @@ export class FlowRunner {
   private points?: Float64Array;
   private est = { tauMax: 0, hMin: 0, atStep: -Infinity };
 
-  constructor(private readonly k: CurveKernels, readonly name: FlowName, readonly initial: Float64Array) {
+  constructor(k: CurveKernels, readonly name: FlowName, readonly initial: Float64Array) {
     this.flow = guard('starting the flow', () => new k.CurveFlow(initial, name));
     this.report = toReport(this.flow.report());
     this.history.push(0, this.report, true);

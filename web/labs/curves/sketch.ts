@@ -7,7 +7,7 @@ export class SketchPad {
   private readonly c: Canvas2D;
   private stroke: number[] = [];
   private pointer: number | undefined;
-  private curve = new Float64Array();
+  private curve: Float64Array = new Float64Array();
 
   constructor(parent: HTMLElement, private readonly onStroke: (lab: Float64Array) => void) {
     this.c = new Canvas2D(parent, () => this.draw());

@@ -4,8 +4,8 @@ import { bounds } from './geometry';
 
 export class CurveView {
   private readonly c: Canvas2D;
-  private initial = new Float64Array();
-  private current = new Float64Array();
+  private initial: Float64Array = new Float64Array();
+  private current: Float64Array = new Float64Array();
   private open = false;
   frames = 0;
 
