@@ -54,6 +54,17 @@ impl MeshViewer {
         self.inner.set_mesh(positions, indices, colors).map_err(js_err)
     }
 
+    /// Update positions (and colours, if non-empty) of the current mesh; same vertex count.
+    pub fn update(&mut self, positions: &[f32], colors: &[f32]) -> Result<(), JsError> {
+        self.inner.update(positions, if colors.is_empty() { None } else { Some(colors) }).map_err(js_err)
+    }
+
+    /// Draw the edges over the surface.
+    #[wasm_bindgen(js_name = setWireframe)]
+    pub fn set_wireframe(&mut self, on: bool) {
+        self.inner.wireframe = on;
+    }
+
     /// Frame the camera on these positions.
     pub fn fit(&mut self, positions: &[f32]) {
         self.inner.fit(positions);

@@ -50,3 +50,11 @@ fn fs_main(i: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f3
     if (g.params.x > 0.5) { c = to_srgb(c); }
     return vec4<f32>(c, 1.0);
 }
+
+// Wireframe: the same vertices drawn as a line list over the shaded surface.
+@fragment
+fn fs_line(i: VsOut) -> @location(0) vec4<f32> {
+    var c = vec3<f32>(0.08, 0.09, 0.11);
+    if (g.params.x > 0.5) { c = to_srgb(c); }
+    return vec4<f32>(c, 1.0);
+}

@@ -33,6 +33,35 @@ struct MeshBuffers {
     vertices: wgpu::Buffer,
     indices: wgpu::Buffer,
     index_count: u32,
+    edges: wgpu::Buffer,
+    edge_count: u32,
+    /// CPU copies, so positions or colours can be updated alone.
+    triangles: Vec<u32>,
+    colors: Vec<f32>,
+    n_vertices: usize,
+}
+
+/// Unique undirected edges of a triangle list, as a line-list index buffer.
+fn edge_list(indices: &[u32]) -> Vec<u32> {
+    let mut e: Vec<(u32, u32)> = indices
+        .chunks_exact(3)
+        .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+        .map(|(a, b)| (a.min(b), a.max(b)))
+        .collect();
+    e.sort_unstable();
+    e.dedup();
+    e.into_iter().flat_map(|(a, b)| [a, b]).collect()
+}
+
+fn vertices(positions: &[f32], triangles: &[u32], colors: &[f32]) -> Vec<Vertex> {
+    let normals = vertex_normals(positions, triangles);
+    (0..positions.len() / 3)
+        .map(|i| Vertex {
+            position: [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]],
+            normal: [normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]],
+            color: if colors.is_empty() { BASE_COLOR } else { [colors[3 * i], colors[3 * i + 1], colors[3 * i + 2]] },
+        })
+        .collect()
 }
 
 pub struct Viewer {
@@ -41,6 +70,8 @@ pub struct Viewer {
     queue: wgpu::Queue,
     config: wgpu::SurfaceConfiguration,
     pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    pub wireframe: bool,
     globals: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
     depth: wgpu::TextureView,
@@ -178,45 +209,46 @@ impl Viewer {
             immediate_size: 0,
         });
         let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3];
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("mesh pipeline"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &attributes,
-                })],
-            },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                cull_mode: None,
-                ..Default::default()
-            },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format,
-                    blend: None,
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        let make = |fs: &str, topology: wgpu::PrimitiveTopology, bias: wgpu::DepthBiasState| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(fs),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some("vs_main"),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: std::mem::size_of::<Vertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &attributes,
+                    })],
+                },
+                primitive: wgpu::PrimitiveState { topology, cull_mode: None, ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: Default::default(),
+                    bias,
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        // Triangles are pushed slightly back so the wireframe drawn over them wins the depth test.
+        let pipeline = make(
+            "fs_main",
+            wgpu::PrimitiveTopology::TriangleList,
+            wgpu::DepthBiasState { constant: 2, slope_scale: 1.0, clamp: 0.0 },
+        );
+        let line_pipeline = make("fs_line", wgpu::PrimitiveTopology::LineList, Default::default());
         let depth = depth_view(&device, w, h);
         Ok(Viewer {
             surface,
@@ -224,6 +256,8 @@ impl Viewer {
             queue,
             config,
             pipeline,
+            line_pipeline,
+            wireframe: false,
             globals,
             bind_group,
             depth,
@@ -249,29 +283,51 @@ impl Viewer {
         if !colors.is_empty() && colors.len() != positions.len() {
             return Err("colors must have one rgb triple per vertex".into());
         }
-        let normals = vertex_normals(positions, indices);
-        let vertices: Vec<Vertex> = (0..n)
-            .map(|i| Vertex {
-                position: [positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]],
-                normal: [normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]],
-                color: if colors.is_empty() {
-                    BASE_COLOR
-                } else {
-                    [colors[3 * i], colors[3 * i + 1], colors[3 * i + 2]]
-                },
-            })
-            .collect();
+        let data = vertices(positions, indices, colors);
         let vb = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("vertices"),
-            contents: bytemuck::cast_slice(&vertices),
-            usage: wgpu::BufferUsages::VERTEX,
+            contents: bytemuck::cast_slice(&data),
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         });
         let ib = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("indices"),
             contents: bytemuck::cast_slice(indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        self.mesh = Some(MeshBuffers { vertices: vb, indices: ib, index_count: indices.len() as u32 });
+        let edges = edge_list(indices);
+        let eb = self.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("edges"),
+            contents: bytemuck::cast_slice(&edges),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        self.mesh = Some(MeshBuffers {
+            vertices: vb,
+            indices: ib,
+            index_count: indices.len() as u32,
+            edges: eb,
+            edge_count: edges.len() as u32,
+            triangles: indices.to_vec(),
+            colors: colors.to_vec(),
+            n_vertices: n,
+        });
+        Ok(())
+    }
+
+    /// Update positions and/or colours of the current mesh (same vertex count): no new buffers.
+    /// Empty `positions` keeps the current ones only if `colors` is given with them.
+    pub fn update(&mut self, positions: &[f32], colors: Option<&[f32]>) -> Result<(), String> {
+        let mesh = self.mesh.as_mut().ok_or("no mesh to update")?;
+        if positions.len() != 3 * mesh.n_vertices {
+            return Err(format!("update needs {} coordinates, got {}", 3 * mesh.n_vertices, positions.len()));
+        }
+        if let Some(c) = colors {
+            if !c.is_empty() && c.len() != positions.len() {
+                return Err("colors must have one rgb triple per vertex".into());
+            }
+            mesh.colors = c.to_vec();
+        }
+        let data = vertices(positions, &mesh.triangles, &mesh.colors);
+        self.queue.write_buffer(&mesh.vertices, 0, bytemuck::cast_slice(&data));
         Ok(())
     }
 
@@ -355,6 +411,11 @@ impl Viewer {
                 pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+                if self.wireframe {
+                    pass.set_pipeline(&self.line_pipeline);
+                    pass.set_index_buffer(mesh.edges.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..mesh.edge_count, 0, 0..1);
+                }
             }
         }
         self.queue.submit(Some(encoder.finish()));
