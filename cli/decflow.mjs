@@ -12,6 +12,7 @@ const pkg = JSON.parse(readFileSync(join(here, '..', 'package.json'), 'utf8'));
 /** name → [summary, module] */
 const COMMANDS = {
   version: ['print the decflow and kernels versions', './commands/version.mjs'],
+  curve: ['run a curve flow (positions, isometric, isometric-closed) on a closed polygon', './commands/curve.mjs'],
   info: ['topology and diagnostics of an OBJ mesh', './commands/info.mjs'],
   ops: ['DEC operators (d0, d1, hodge stars, cotan Laplacian) of an OBJ mesh', './commands/ops.mjs'],
   complex: ['f-vector, Euler characteristic and Betti numbers of a simplicial complex', './commands/complex.mjs'],

@@ -14,7 +14,7 @@ async function ready(page: Page) {
   return canvas;
 }
 
-async function frameAfter(page: Page, action: () => Promise<void>) {
+async function frameAfter(page: Page, action: () => Promise<unknown>) {
   const canvas = page.locator('#surface-viewport canvas');
   const n = Number(await canvas.getAttribute('data-frames'));
   await action();

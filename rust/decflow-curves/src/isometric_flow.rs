@@ -5,18 +5,19 @@
 //! The angles are carried as state rather than re-measured from the (possibly open) chain, so
 //! Σφ is conserved to rounding and the lengths never drift.
 
-use crate::closing::close_curvature;
+use crate::closing::{close_curvature_into, solve3, Chain, Closer};
 use crate::constraints::{b_orthonormalize, b_project_out, closure_constraints};
 use crate::error::FlowError;
 use crate::poisson::poisson_positions;
 use crate::polygon::{validate, Polygon};
 use crate::quantities::{
-    centroid, closure_error, dual_lengths, energy_from_angles, exterior_angles,
-    max_relative_change, turning_number,
+    centroid, dual_lengths, energy_from_angles, exterior_angles, max_relative_change, turning_angle,
+    turning_number, TurningNumber,
 };
-use crate::reconstruct::{chain_positions, tangent_angles, tangents};
+use crate::reconstruct::{tangent_angles, tangents};
 use crate::report::{FlowLimits, StepReport};
-use crate::vec2::{norm, sub, V2};
+use crate::vec2::{fast_norm, norm, sub, V2};
+use core::f64::consts::PI;
 
 /// Which variant of flow B to run (flows-spec §2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -63,6 +64,28 @@ pub struct IsometricFlow {
     step: usize,
     limits: FlowLimits,
     recenter: bool,
+    /// Energy of the current state (`energy_from_angles(phi, dual)`), reused as the next "before".
+    energy: f64,
+    /// Report quantities of the current state, computed once per step (see [`Self::report`]).
+    cached: Cached,
+    scratch: Scratch,
+}
+
+/// Report quantities of the current state: total length, max relative length change, turning number.
+#[derive(Debug, Clone, Copy, Default)]
+struct Cached {
+    total_length: f64,
+    max_rel: f64,
+    turning_raw: f64,
+}
+
+/// Reused per-step buffers (no allocation in a step of the non-Poisson modes).
+#[derive(Debug, Clone, Default)]
+struct Scratch {
+    kdot: Vec<f64>,
+    phi: Vec<f64>,
+    chain: Chain,
+    closer: Closer,
 }
 
 impl IsometricFlow {
@@ -71,7 +94,7 @@ impl IsometricFlow {
         let points = polygon.points().to_vec();
         let tangents = polygon.edge_vectors();
         let lengths = polygon.edge_lengths();
-        IsometricFlow {
+        let mut flow = IsometricFlow {
             mode,
             dual: dual_lengths(&lengths),
             initial_total: lengths.iter().sum(),
@@ -84,7 +107,29 @@ impl IsometricFlow {
             step: 0,
             limits: FlowLimits::default(),
             recenter: false,
-        }
+            energy: 0.0,
+            cached: Cached::default(),
+            scratch: Scratch::default(),
+        };
+        flow.refresh_cache();
+        flow
+    }
+
+    /// Recomputes the cached energy and report quantities from the state (the reference path).
+    fn refresh_cache(&mut self) {
+        self.energy = energy_from_angles(&self.phi, &self.dual);
+        let closed = self.mode.closed();
+        let lengths = self.current_lengths(&self.points, &self.tangents, closed);
+        let tn = if closed && self.step > 0 {
+            turning_number(&exterior_angles(&self.points))
+        } else {
+            turning_number(&self.phi)
+        };
+        self.cached = Cached {
+            total_length: lengths.iter().sum(),
+            max_rel: max_relative_change(&lengths, &self.lengths),
+            turning_raw: tn.raw,
+        };
     }
 
     /// Replaces the blow-up limits (builder style).
@@ -102,6 +147,7 @@ impl IsometricFlow {
     /// Switches the variant; the current state is kept.
     pub fn set_mode(&mut self, mode: IsometricMode) {
         self.mode = mode;
+        self.refresh_cache();
     }
 
     /// The current variant.
@@ -146,7 +192,7 @@ impl IsometricFlow {
 
     /// Energy `E = Σ φ_i²/L_i` with the frozen L (§0.1).
     pub fn energy(&self) -> f64 {
-        energy_from_angles(&self.phi, &self.dual)
+        self.energy
     }
 
     /// Closure error |Σ T_k| of the last step (see [`IsometricMode`]).
@@ -157,12 +203,19 @@ impl IsometricFlow {
     /// The flow direction κ̇ at the current state: `−2κ` (§2 step 2), B-orthogonally projected
     /// off {1, γ_x, γ_y} in the constrained modes (§2 step 3).
     pub fn flow_direction(&self) -> Vec<f64> {
-        let mut kdot: Vec<f64> = self.curvatures().iter().map(|k| -2.0 * k).collect();
-        if self.mode.constrained() {
-            let basis = b_orthonormalize(&closure_constraints(&self.points), &self.dual);
-            b_project_out(&mut kdot, &basis, &self.dual);
-        }
+        let mut kdot = Vec::new();
+        self.flow_direction_into(&mut kdot);
         kdot
+    }
+
+    /// [`Self::flow_direction`] into a reused buffer.
+    fn flow_direction_into(&self, kdot: &mut Vec<f64>) {
+        kdot.clear();
+        kdot.extend(self.phi.iter().zip(&self.dual).map(|(p, l)| -2.0 * (p / l)));
+        if self.mode.constrained() && !project_closure(kdot, &self.points, &self.dual) {
+            let basis = b_orthonormalize(&closure_constraints(&self.points), &self.dual);
+            b_project_out(kdot, &basis, &self.dual);
+        }
     }
 
     /// Current edge lengths: chain edges from the vertices, plus the closing edge (measured from
@@ -178,23 +231,18 @@ impl IsometricFlow {
     }
 
     /// Report for the current state. The turning number is measured on the closed polygon in the
-    /// closed modes and taken from the state Σφ/2π otherwise.
+    /// closed modes and taken from the state Σφ/2π otherwise. (Computed once per step and cached.)
     pub fn report(&self) -> StepReport {
-        let closed = self.mode.closed();
-        let lengths = self.current_lengths(&self.points, &self.tangents, closed);
-        let tn = if closed && self.step > 0 {
-            turning_number(&exterior_angles(&self.points))
-        } else {
-            turning_number(&self.phi)
-        };
+        let raw = self.cached.turning_raw;
+        let tn = TurningNumber { raw, rounded: raw.round() as i64 };
         StepReport {
             step: self.step,
-            energy: self.energy(),
-            total_length: lengths.iter().sum(),
+            energy: self.energy,
+            total_length: self.cached.total_length,
             closure_error: self.closure,
             turning_number: tn.rounded,
             turning_number_raw: tn.raw,
-            max_rel_length_change: max_relative_change(&lengths, &self.lengths),
+            max_rel_length_change: self.cached.max_rel,
         }
     }
 
@@ -211,49 +259,184 @@ impl IsometricFlow {
         if !(tau > 0.0 && tau.is_finite()) {
             return Err(FlowError::InvalidTimeStep { tau });
         }
-        let e_old = self.energy();
+        let e_old = self.energy;
         // §2 steps 2–4: κ ← κ + τ κ̇, φ_i = κ_i L_i.
-        let kdot = self.flow_direction();
-        let mut phi: Vec<f64> =
-            self.phi.iter().zip(&kdot).zip(&self.dual).map(|((p, k), l)| p + tau * k * l).collect();
-        if phi.iter().any(|p| !p.is_finite()) {
+        let mut sc = core::mem::take(&mut self.scratch);
+        let r = self.step_inner(tau, e_old, &mut sc);
+        self.scratch = sc;
+        r?;
+        Ok(self.report())
+    }
+
+    fn step_inner(&mut self, tau: f64, e_old: f64, sc: &mut Scratch) -> Result<(), FlowError> {
+        self.flow_direction_into(&mut sc.kdot);
+        sc.phi.clear();
+        sc.phi.extend(self.phi.iter().zip(&sc.kdot).zip(&self.dual).map(|((p, k), l)| p + tau * k * l));
+        if sc.phi.iter().any(|p| !p.is_finite()) {
             return Err(FlowError::NonFinite);
         }
-        let total: f64 = self.lengths.iter().sum();
-        if self.mode == IsometricMode::ConstrainedClosed {
-            let r = close_curvature(&mut phi, self.theta0, &self.lengths, &self.dual, 1e-15 * total, 12);
-            if r.residual.is_nan() || r.residual > CLOSURE_FAIL_REL * total {
-                return Err(FlowError::ClosureFailed { residual: r.residual / total });
+        let total = self.initial_total;
+        let gamma0 = self.points[0];
+        let mut theta0 = self.theta0;
+        match self.mode {
+            IsometricMode::ConstrainedClosed => {
+                sc.chain.eval::<true>(theta0, &sc.phi, &self.lengths, &self.dual, gamma0);
+                let r = close_curvature_into(
+                    &mut sc.phi, &mut sc.chain, &mut sc.closer, &self.lengths, &self.dual,
+                    gamma0, 1e-15 * total, 12,
+                );
+                if r.residual.is_nan() || r.residual > CLOSURE_FAIL_REL * total {
+                    return Err(FlowError::ClosureFailed { residual: r.residual / total });
+                }
+            }
+            IsometricMode::Unconstrained | IsometricMode::Constrained => {
+                sc.chain.eval::<false>(theta0, &sc.phi, &self.lengths, &self.dual, gamma0);
+            }
+            IsometricMode::Poisson => {
+                // §2 "Closing variant": least-squares positions, then re-measure the angles.
+                let t = tangents(&tangent_angles(theta0, &sc.phi), &self.lengths);
+                sc.chain.c = crate::quantities::closure_vector(&t);
+                let p = poisson_positions(gamma0, &t, &self.lengths);
+                validate(&p)?;
+                sc.phi = exterior_angles(&p);
+                sc.chain.t = crate::quantities::edge_vectors(&p);
+                theta0 = sc.chain.t[0][1].atan2(sc.chain.t[0][0]);
+                sc.chain.pts = p;
             }
         }
-        // §2 steps 5–6: tangents with the primal lengths, positions by cumulative sums.
-        let gamma0 = self.points[0];
-        let mut t = tangents(&tangent_angles(self.theta0, &phi), &self.lengths);
-        let closure = closure_error(&t);
-        let mut theta0 = self.theta0;
-        let mut pts = if self.mode == IsometricMode::Poisson {
-            // §2 "Closing variant": least-squares positions, then re-measure the angles.
-            let p = poisson_positions(gamma0, &t, &self.lengths);
-            validate(&p)?;
-            phi = exterior_angles(&p);
-            t = crate::quantities::edge_vectors(&p);
-            theta0 = t[0][1].atan2(t[0][0]);
-            p
-        } else {
-            chain_positions(gamma0, &t)
-        };
+        // §2 steps 5–6 happened in the chain pass: tangents with the primal lengths, positions
+        // by cumulative sums.
+        let closure = norm(sc.chain.c);
+        let pts = &mut sc.chain.pts;
         if pts.iter().any(|p| !(p[0].is_finite() && p[1].is_finite())) {
             return Err(FlowError::NonFinite);
         }
         if self.recenter {
-            let shift = sub(centroid(&pts), centroid(&self.points));
+            let shift = sub(centroid(pts), centroid(&self.points));
             pts.iter_mut().for_each(|p| *p = sub(*p, shift));
         }
-        let e_new = energy_from_angles(&phi, &self.dual);
-        let new_len: f64 = self.current_lengths(&pts, &t, self.mode.closed()).iter().sum();
-        self.limits.check(e_old, e_new, new_len, self.initial_total)?;
-        (self.phi, self.points, self.tangents, self.closure, self.theta0) = (phi, pts, t, closure, theta0);
+        let e_new = energy_from_angles(&sc.phi, &self.dual);
+        let closed = self.mode.closed();
+        // Turning number: measured on the points in the closed modes (see `report_quantities`);
+        // for Poisson without recentring the re-measured φ are exactly those angles.
+        let turning = match self.mode {
+            IsometricMode::Poisson if !self.recenter => Turning::State,
+            IsometricMode::Poisson => Turning::Measured,
+            IsometricMode::ConstrainedClosed => Turning::Chain,
+            _ => Turning::State,
+        };
+        let cached = report_quantities(pts, &sc.chain.t, &self.lengths, closed, turning, &sc.phi);
+        self.limits.check(e_old, e_new, cached.total_length, self.initial_total)?;
+        core::mem::swap(&mut self.phi, &mut sc.phi);
+        core::mem::swap(&mut self.points, &mut sc.chain.pts);
+        core::mem::swap(&mut self.tangents, &mut sc.chain.t);
+        (self.closure, self.theta0, self.energy, self.cached) = (closure, theta0, e_new, cached);
         self.step += 1;
-        Ok(self.report())
+        Ok(())
     }
+}
+
+/// How [`report_quantities`] gets the turning number.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Turning {
+    /// Σφ/2π of the state.
+    State,
+    /// Σ of the exterior angles measured on the closed polygon (`atan2` at every vertex).
+    Measured,
+    /// As `Measured`, for a closed chain whose edges 0…n−2 are the tangents of `φ`: there the
+    /// measured angle at vertices 1…n−2 is φ_i reduced to (−π, π] (up to rounding), and only
+    /// vertices n−1 and 0, which touch the measured closing edge, need an `atan2`.
+    Chain,
+}
+
+/// φ reduced to (−π, π] (the range of the measured exterior angle).
+#[inline]
+fn wrap_angle(phi: f64) -> f64 {
+    if phi.abs() <= PI {
+        return phi;
+    }
+    let mut r = phi - 2.0 * PI * (phi / (2.0 * PI)).round();
+    if r <= -PI {
+        r += 2.0 * PI;
+    } else if r > PI {
+        r -= 2.0 * PI;
+    }
+    r
+}
+
+/// Current lengths (as `current_lengths`), their sum and max relative change against the frozen
+/// `frozen`, and the turning number (see [`Turning`]), in one pass with the same arithmetic
+/// (lengths as `sqrt(x² + y²)`, within an ulp of `hypot`) as `current_lengths`,
+/// `max_relative_change`, `exterior_angles` and `turning_number`.
+fn report_quantities(pts: &[V2], t: &[V2], frozen: &[f64], closed: bool, turning: Turning, phi: &[f64]) -> Cached {
+    let measure = turning == Turning::Measured;
+    let n = pts.len();
+    let (mut total, mut max_rel, mut tsum) = (0.0, 0.0f64, 0.0);
+    let e_close = sub(pts[0], pts[n - 1]);
+    let mut e_prev = e_close;
+    for k in 0..n {
+        let e = if k + 1 < n { sub(pts[k + 1], pts[k]) } else { e_close };
+        let l = if k + 1 < n || closed { fast_norm(e) } else { fast_norm(t[k]) };
+        total += l;
+        max_rel = max_rel.max(((l - frozen[k]) / frozen[k]).abs());
+        if measure {
+            tsum += turning_angle(e_prev, e);
+        }
+        e_prev = e;
+    }
+    match turning {
+        Turning::Measured => {}
+        Turning::State => tsum = phi.iter().sum::<f64>(),
+        Turning::Chain => {
+            let e = |k: usize| sub(pts[(k + 1) % n], pts[k]);
+            tsum = turning_angle(e(n - 1), e(0));
+            for &p in &phi[1..n.saturating_sub(1)] {
+                tsum += wrap_angle(p);
+            }
+            if n >= 2 {
+                tsum += turning_angle(e(n - 2), e(n - 1));
+            }
+        }
+    }
+    Cached { total_length: total, max_rel, turning_raw: tsum / (2.0 * PI) }
+}
+
+/// B-orthogonal projection of `v` off the closure constraints {1, x − x̄, y − ȳ} (as
+/// [`closure_constraints`]) by solving the 3×3 Gram system, applied twice for accuracy
+/// (iterative refinement, like the "twice is enough" Gram–Schmidt of
+/// [`crate::constraints::b_project_out`]). Three fused passes; false (v untouched) if the Gram
+/// matrix is singular, so the caller can fall back to Gram–Schmidt with dependent vectors dropped.
+fn project_closure(v: &mut [f64], points: &[V2], w: &[f64]) -> bool {
+    let c = centroid(points);
+    let mut g = [[0.0; 3]; 3];
+    let mut b = [0.0; 3];
+    for ((p, &vi), &wi) in points.iter().zip(v.iter()).zip(w) {
+        let (x, y) = (p[0] - c[0], p[1] - c[1]);
+        g[0][0] += wi;
+        g[0][1] += wi * x;
+        g[0][2] += wi * y;
+        g[1][1] += wi * x * x;
+        g[1][2] += wi * x * y;
+        g[2][2] += wi * y * y;
+        b[0] += wi * vi;
+        b[1] += wi * vi * x;
+        b[2] += wi * vi * y;
+    }
+    (g[1][0], g[2][0], g[2][1]) = (g[0][1], g[0][2], g[1][2]);
+    let Some(mu) = solve3(g, b) else { return false };
+    // Remove, and accumulate the remaining inner products for the second round.
+    let mut b2 = [0.0; 3];
+    for ((p, vi), &wi) in points.iter().zip(v.iter_mut()).zip(w) {
+        let (x, y) = (p[0] - c[0], p[1] - c[1]);
+        *vi -= mu[0] + mu[1] * x + mu[2] * y;
+        b2[0] += wi * *vi;
+        b2[1] += wi * *vi * x;
+        b2[2] += wi * *vi * y;
+    }
+    let Some(mu) = solve3(g, b2) else { return true };
+    for (p, vi) in points.iter().zip(v.iter_mut()) {
+        let (x, y) = (p[0] - c[0], p[1] - c[1]);
+        *vi -= mu[0] + mu[1] * x + mu[2] * y;
+    }
+    true
 }

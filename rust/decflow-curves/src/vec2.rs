@@ -38,3 +38,16 @@ pub(crate) fn norm(a: V2) -> f64 {
 pub(crate) fn perp(a: V2) -> V2 {
     [-a[1], a[0]]
 }
+
+/// `|a|` as `sqrt(x² + y²)` (one hardware instruction in WASM, unlike the software `hypot`),
+/// falling back to `hypot` where the squares overflow or underflow. Agrees with [`norm`] to
+/// within an ulp or so; used in the per-step hot loops.
+#[inline]
+pub(crate) fn fast_norm(a: V2) -> f64 {
+    let s = a[0] * a[0] + a[1] * a[1];
+    if s.is_finite() && s >= f64::MIN_POSITIVE {
+        s.sqrt()
+    } else {
+        norm(a)
+    }
+}

@@ -3,6 +3,7 @@
 
 pub use decflow_curves as curves;
 pub use decflow_dec as dec;
+pub use decflow_flows as flows;
 
 pub mod bench;
 pub mod shapes;

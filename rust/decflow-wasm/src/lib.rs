@@ -10,12 +10,14 @@ mod curves;
 mod dec;
 mod mesh;
 mod panic;
+mod surface;
 
 pub use bench::*;
 pub use curves::*;
 pub use dec::*;
 pub use mesh::*;
 pub use panic::*;
+pub use surface::*;
 
 use wasm_bindgen::prelude::*;
 

@@ -51,7 +51,7 @@ function fromBase64Url(s: string): number[] {
 /** Round coordinates to the grid the encoding uses (so encode(decode(x)) is exact). */
 export function quantize(xy: ArrayLike<number>): Float64Array {
   const out = new Float64Array(xy.length);
-  for (let i = 0; i < xy.length; i++) out[i] = Math.round(xy[i] * QUANTUM) / QUANTUM;
+  for (let i = 0; i < xy.length; i++) out[i] = Math.round(xy[i] * QUANTUM) / QUANTUM + 0; // + 0: no -0
   return out;
 }
 

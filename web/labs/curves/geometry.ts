@@ -70,7 +70,7 @@ export function canvasToLab(px: ArrayLike<number>, width: number, height: number
   const out = new Float64Array(px.length);
   for (let i = 0; i < px.length; i += 2) {
     out[i] = (px[i] - width / 2) / s;
-    out[i + 1] = -(px[i + 1] - height / 2) / s;
+    out[i + 1] = (height / 2 - px[i + 1]) / s;
   }
   return out;
 }

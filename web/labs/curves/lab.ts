@@ -34,8 +34,11 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
   title.textContent = 'Curves';
   const hint = document.createElement('p');
   hint.textContent =
-    'Draw a closed curve (or pick one) and compare the positions flow with the isometric flows in curvature space, unconstrained and constrained to stay closed.';
-  root.append(title, hint);
+    'Three flows of ∫κ² ds, side by side and in step: on the positions, and isometric in curvature space (free, or kept closed).';
+  const head = document.createElement('div');
+  head.className = 'curves-head';
+  head.append(title, hint);
+  root.append(head);
 
   const store = createStore();
   const controls = new Controls(root, {
@@ -61,7 +64,6 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
   message.className = 'curve-message';
   message.setAttribute('role', 'alert');
   message.hidden = true;
-  root.append(message);
 
   const grid = document.createElement('div');
   grid.className = 'curves-grid';
@@ -75,7 +77,7 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
   const drawHint = document.createElement('p');
   drawHint.className = 'draw-hint';
   drawHint.textContent = 'Mouse, finger or pen: one stroke, closed on release, resampled to the point count.';
-  drawCell.append(drawTitle, drawBox, drawHint);
+  drawCell.append(drawTitle, drawBox, message, drawHint);
   grid.append(drawCell);
   const sketch = new SketchPad(drawBox, (stroke) => {
     try {

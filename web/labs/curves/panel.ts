@@ -7,15 +7,15 @@ import type { FlowRunner, Report } from './runner';
 import { FLOW_TITLES, type FlowName } from './settings';
 import { CurveView } from './view';
 
-const READOUTS: { key: keyof Report | 'tau' | 'closure_rel'; label: string }[] = [
-  { key: 'step', label: 'step' },
-  { key: 'tau', label: 'τ' },
-  { key: 'energy', label: 'energy' },
-  { key: 'length', label: 'length' },
-  { key: 'closure_error', label: 'closure error' },
-  { key: 'closure_rel', label: 'closure / length' },
-  { key: 'turning_number', label: 'turning number' },
-  { key: 'max_edge_length_change', label: 'max edge-length change' },
+const READOUTS: { key: keyof Report | 'tau' | 'closure_rel'; label: string; title: string }[] = [
+  { key: 'step', label: 'step', title: 'steps taken' },
+  { key: 'tau', label: 'τ', title: 'raw time step of the last step (world units for the positions flow)' },
+  { key: 'energy', label: 'energy', title: 'E = Σ φᵢ² / Lᵢ' },
+  { key: 'length', label: 'length', title: 'total length' },
+  { key: 'closure_error', label: 'closure', title: 'closure error: the gap |γₙ − γ₀| of the reconstructed chain' },
+  { key: 'closure_rel', label: 'closure/L', title: 'closure error relative to the total length' },
+  { key: 'turning_number', label: 'turning', title: 'turning number Σ φᵢ / 2π' },
+  { key: 'max_edge_length_change', label: 'max Δℓ/ℓ', title: 'largest relative change of an edge length since the start' },
 ];
 
 export class Panel {
@@ -41,6 +41,7 @@ export class Panel {
     for (const r of READOUTS) {
       const dt = document.createElement('dt');
       dt.textContent = r.label;
+      dt.title = r.title;
       const dd = document.createElement('dd');
       dd.dataset.metric = r.key;
       this.cells.set(r.key, dd);

@@ -12,19 +12,28 @@ const LABELS: Record<Metric, string> = {
   turning_number: 'turning number',
 };
 
-const AXIS = { stroke: '#9aa3b2', grid: { stroke: '#2a2e37', width: 1 }, ticks: { stroke: '#2a2e37', width: 1 }, font: '10px system-ui', size: 24 };
+const PLOT_HEIGHT = 74;
+const AXIS = { stroke: '#9aa3b2', grid: { stroke: '#2a2e37', width: 1 }, ticks: { stroke: '#2a2e37', width: 1 }, font: '9px system-ui', size: 24 };
 
-function options(metric: Metric, width: number): uPlot.Options {
+/** y range with a margin; a flat series gets a band around its value instead of [0, 100]. */
+function padRange(_u: uPlot, lo: number, hi: number): uPlot.Range.MinMax {
+  if (!(Number.isFinite(lo) && Number.isFinite(hi))) return [0, 1];
+  const span = hi - lo;
+  const pad = span > 1e-9 * Math.max(Math.abs(hi), Math.abs(lo)) ? span * 0.08 : Math.abs(hi) * 0.05 || 1;
+  return [lo - pad, hi + pad];
+}
+
+function options(width: number): uPlot.Options {
   return {
     width,
-    height: 78,
-    title: LABELS[metric],
+    height: PLOT_HEIGHT,
+    padding: [6, 8, 0, 0],
     legend: { show: false },
     cursor: { show: false },
-    scales: { x: { time: false } },
+    scales: { x: { time: false }, y: { range: padRange } },
     axes: [
-      { ...AXIS, size: 18 },
-      { ...AXIS, size: 44, values: (_u, splits) => splits.map((v) => (Math.abs(v) >= 1e4 || (v !== 0 && Math.abs(v) < 1e-2) ? v.toExponential(0) : String(+v.toPrecision(3)))) },
+      { ...AXIS, size: 18, space: 34, gap: 2, values: (_u, splits) => splits.map((v) => (v >= 1000 ? `${+(v / 1000).toPrecision(3)}k` : String(v))) },
+      { ...AXIS, size: 38, gap: 2, values: (_u, splits) => splits.map((v) => (Math.abs(v) >= 1e4 || (v !== 0 && Math.abs(v) < 1e-2) ? v.toExponential(0) : String(+v.toPrecision(3)))) },
     ],
     series: [{}, { stroke: '#e0a458', width: 1.25, points: { show: false } }],
   };
@@ -55,11 +64,15 @@ export class MetricPlots {
       for (const m of METRICS) {
         const cell = document.createElement('div');
         cell.dataset.plot = m;
+        const label = document.createElement('div');
+        label.className = 'plot-label';
+        label.textContent = LABELS[m];
+        cell.append(label);
         this.root.append(cell);
-        this.plots.set(m, new uPlot(options(m, w), [[], []], cell));
+        this.plots.set(m, new uPlot(options(w), [[], []], cell));
       }
     } else {
-      for (const p of this.plots.values()) p.setSize({ width: w, height: 78 });
+      for (const p of this.plots.values()) p.setSize({ width: w, height: PLOT_HEIGHT });
     }
   }
 

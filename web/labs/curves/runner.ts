@@ -96,7 +96,7 @@ export class FlowRunner {
         this.history.push(this.report.step, this.report);
         done++;
       } catch (e) {
-        this.error = `Stopped at step ${this.report.step + 1}: ${e instanceof Error ? e.message : String(e)}. The last good curve is shown.`;
+        this.error = `Stopped at step ${this.report.step + 1}: ${e instanceof Error ? e.message : String(e)}. The last good curve is shown; Reset starts again.`;
       }
     }
     return done;

@@ -2,15 +2,16 @@
 //!
 //! The values equal those of `decflow_dec::operators::laplacian` (cotan d0ᵀ⋆1d0 built as
 //! a sparse product there, umbrella, scale-dependent umbrella) and of
-//! `decflow_dec::geometry::barycentric_vertex_areas`; the cotangents use the same clamped
-//! [`decflow_dec::geometry::cot_between`] (conventions §7). Here they are accumulated per
+//! `decflow_dec::geometry::barycentric_vertex_areas`; the cotangents are clamped as in
+//! conventions §7 but with one floor per face ([`face_cots`]), which keeps L PSD on nearly
+//! degenerate faces (it equals decflow-dec's value wherever decflow-dec does not clamp). Here they are accumulated per
 //! face / per edge straight into the value array of the fixed pattern, which is several
 //! times faster than the product and lets the symbolic Cholesky analysis be reused.
 
 use super::error::FlowError;
 use super::options::Laplacian;
 use super::pattern::SystemPattern;
-use decflow_dec::geometry::{self, cot_between};
+use decflow_dec::geometry::{self, COT_EPS};
 use decflow_dec::TriangleMesh;
 use nalgebra_sparse::CscMatrix;
 
@@ -27,10 +28,40 @@ fn norm(a: [f64; 3]) -> f64 {
     (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
 }
 
+#[inline]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Corner cotangents `[cot at i, cot at j, cot at k]` of the face (a, b, c) and its
+/// doubled area 2A (flows-spec §0.2, conventions §7).
+///
+/// cot at a corner = (u·v)/|u×v| and |u×v| = 2A for all three corners, so one shared
+/// denominator D = max(2A, ε·max_corner |u||v|), ε = [`COT_EPS`], is used. On every face
+/// where `decflow_dec::geometry::cot_between` does not clamp (2A ≥ ε|u||v| at each
+/// corner) this is the same value up to rounding; on nearly degenerate faces the shared
+/// floor keeps the face's stiffness matrix (1/(2D))·Gram(edges) positive semidefinite,
+/// whereas per-corner floors can make L indefinite (seen on `teapot.obj`), which the SPD
+/// solvers cannot accept. |cot| ≤ 1/ε as in conventions §7; a face with 2A = 0 or a
+/// zero-length side gives 0 (it contributes nothing).
+#[inline]
+pub(crate) fn face_cots(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> ([f64; 3], f64) {
+    let (ab, ac, bc) = (sub(b, a), sub(c, a), sub(c, b));
+    let twice_area = norm(cross(ab, ac));
+    let (la, lb, lc) = (norm(bc), norm(ac), norm(ab)); // lengths opposite a, b, c
+    if !(twice_area > 0.0) || la == 0.0 || lb == 0.0 || lc == 0.0 {
+        return ([0.0; 3], if twice_area.is_finite() { twice_area } else { 0.0 });
+    }
+    let d = twice_area.max(COT_EPS * (lb * lc).max(la * lc).max(la * lb));
+    // corner a: (b−a)·(c−a); corner b: (c−b)·(a−b); corner c: (a−c)·(b−c)
+    let cots = [dot(ab, ac) / d, -dot(bc, ab) / d, dot(ac, bc) / d];
+    if cots.iter().all(|x| x.is_finite()) { (cots, twice_area) } else { ([0.0; 3], twice_area) }
+}
+
 /// Cotan edge weights w_e = ⋆1 = Σ (cot of the opposite corner)/2 (flows-spec §0.2;
 /// conventions §8: a boundary side contributes 0) and barycentric vertex areas
-/// A_i = Σ_{f∋i} A_f/3 (flows-spec §0.2), in one pass over the faces.
-/// `positions` must be valid (checked by the caller).
+/// A_i = Σ_{f∋i} A_f/3 (flows-spec §0.2), in one pass over the faces. Cotangents as in
+/// [`face_cots`]. `positions` must be valid (checked by the caller).
 pub(crate) fn cotan_weights_and_areas(mesh: &TriangleMesh, p: &[[f64; 3]], w: &mut Vec<f64>, area: &mut Vec<f64>) {
     w.clear();
     w.resize(mesh.n_edges(), 0.0);
@@ -38,19 +69,12 @@ pub(crate) fn cotan_weights_and_areas(mesh: &TriangleMesh, p: &[[f64; 3]], w: &m
     area.resize(mesh.n_vertices(), 0.0);
     for (f, fe) in mesh.faces().iter().zip(mesh.face_edges()) {
         let [i, j, k] = [f[0] as usize, f[1] as usize, f[2] as usize];
-        let (a, b, c) = (p[i], p[j], p[k]);
-        // cot at corner i, j, k (corner n is opposite halfedge n+1)
-        let cots = [
-            cot_between(sub(b, a), sub(c, a)),
-            cot_between(sub(c, b), sub(a, b)),
-            cot_between(sub(a, c), sub(b, c)),
-        ];
+        let (cots, twice_area) = face_cots(p[i], p[j], p[k]);
         // halfedge n (corner n → n+1) is opposite corner n+2
         for n in 0..3 {
             w[fe[n].0 as usize] += 0.5 * cots[(n + 2) % 3];
         }
-        let af = 0.5 * norm(cross(sub(b, a), sub(c, a)));
-        let third = af / 3.0;
+        let third = twice_area / 6.0;
         area[i] += third;
         area[j] += third;
         area[k] += third;

@@ -32,7 +32,7 @@ use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, LltRef, SymbolicCholesky, SymbolicCholeskyRaw,
     SymmetricOrdering,
 };
-use faer::sparse::linalg::LltError;
+use faer::linalg::cholesky::llt::factor::LltError;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 use nalgebra::DMatrix;
@@ -124,6 +124,16 @@ impl CholeskySolver {
         self.symbolic.is_some() && self.col_ptr == a.col_offsets() && self.row_idx == a.row_indices()
     }
 
+    /// True when a factor is stored and `values` equal the values it was computed from.
+    pub fn factored_values_equal(&self, values: &[f64]) -> bool {
+        self.factored && self.factored_values == values
+    }
+
+    /// True when [`Self::factor`] on `a` would do no work (same pattern and values).
+    pub fn would_reuse(&self, a: &CscMatrix<f64>) -> bool {
+        self.same_pattern(a) && self.factored_values_equal(a.values())
+    }
+
     /// Forgets the analysis and the factor (the next `factor` analyses again).
     pub fn clear(&mut self) {
         let stats = self.stats;
@@ -209,10 +219,9 @@ impl CholeskySolver {
         );
         match res {
             Ok(_) => {}
-            Err(LltError::Numeric(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index })) => {
+            Err(LltError::NonPositivePivot { index }) => {
                 return Err(SolveError::NotPositiveDefinite { pivot: index });
             }
-            Err(LltError::Generic(e)) => return Err(SolveError::Analysis(format!("{e:?}"))),
         }
         // a zero/NaN pivot can slip through as a non-finite factor value: treat as not PD
         if let Some(i) = self.l_values.iter().position(|v| !v.is_finite()) {

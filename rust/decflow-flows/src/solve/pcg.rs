@@ -2,9 +2,10 @@
 //! right-hand sides (solvers.md: "Jacobi-PCG warm-started", iterations ≈ 25·√(t/h²),
 //! independent of mesh size at fixed t/h²).
 //!
-//! Each column is an independent CG run (its own α, β); the sparse matrix–vector product
-//! is fused over the active columns so the matrix is streamed once per iteration.
-//! Column-major storage, as in [`super::CholeskySolver::solve_in_place`].
+//! Each column is an independent CG run (its own α, β); up to 3 columns are iterated
+//! together with interleaved work vectors, so the matrix is streamed once per iteration
+//! for x, y and z. Input and output are column-major, as in
+//! [`super::CholeskySolver::solve_in_place`].
 //!
 //! Stopping rule: ‖b − Ax‖₂ ≤ tol·‖b‖₂ per column. When the recurrence residual says
 //! "converged", the true residual is recomputed; if it is still above the tolerance the
@@ -44,57 +45,43 @@ pub struct PcgReport {
     pub relative_residual: f64,
 }
 
-/// Jacobi-PCG with reusable work vectors (allocation only when the size grows).
+/// Jacobi-PCG (module docs). Holds no state between solves except allocations.
 #[derive(Clone, Debug, Default)]
 pub struct Pcg {
-    r: Vec<f64>,
-    z: Vec<f64>,
-    p: Vec<f64>,
-    q: Vec<f64>,
     inv_diag: Vec<f64>,
 }
 
-/// y[c] = A x[c] for the columns c with `active[c]` (A symmetric, full pattern: row j of A
-/// is column j, so each output entry is a gather over one CSC column).
-fn spmv_active(a: &CscMatrix<f64>, x: &[f64], y: &mut [f64], active: &[bool]) {
-    let n = a.nrows();
-    let (cp, ri, v) = (a.col_offsets(), a.row_indices(), a.values());
-    let k = active.len();
-    if k == 3 && active.iter().all(|&b| b) {
-        let (x0, rest) = x.split_at(n);
-        let (x1, x2) = rest.split_at(n);
-        for j in 0..n {
-            let (mut s0, mut s1, mut s2) = (0.0, 0.0, 0.0);
-            for idx in cp[j]..cp[j + 1] {
-                let (i, a) = (ri[idx], v[idx]);
-                s0 += a * x0[i];
-                s1 += a * x1[i];
-                s2 += a * x2[i];
-            }
-            y[j] = s0;
-            y[n + j] = s1;
-            y[2 * n + j] = s2;
-        }
-        return;
-    }
-    for c in 0..k {
-        if !active[c] {
-            continue;
-        }
-        let xc = &x[c * n..(c + 1) * n];
-        let yc = &mut y[c * n..(c + 1) * n];
-        for j in 0..n {
-            let mut s = 0.0;
-            for idx in cp[j]..cp[j + 1] {
-                s += v[idx] * xc[ri[idx]];
-            }
-            yc[j] = s;
-        }
-    }
+/// Per-block work vectors, interleaved: entry j holds the K columns of vertex j, so the
+/// sparse product gathers K values from one cache line.
+struct Block<const K: usize> {
+    x: Vec<[f64; K]>,
+    b: Vec<[f64; K]>,
+    r: Vec<[f64; K]>,
+    p: Vec<[f64; K]>,
+    q: Vec<[f64; K]>,
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+/// q = A p (A symmetric with full pattern: row j = column j, a gather per column), and
+/// returns pᵀq per column.
+#[inline]
+fn spmv<const K: usize>(cp: &[usize], ri: &[usize], v: &[f64], p: &[[f64; K]], q: &mut [[f64; K]]) -> [f64; K] {
+    let mut pq = [0.0; K];
+    for (j, qj) in q.iter_mut().enumerate() {
+        let (s, e) = (cp[j], cp[j + 1]);
+        let mut acc = [0.0; K];
+        for (&i, &a) in ri[s..e].iter().zip(&v[s..e]) {
+            let pi = &p[i];
+            for c in 0..K {
+                acc[c] += a * pi[c];
+            }
+        }
+        *qj = acc;
+        let pj = &p[j];
+        for c in 0..K {
+            pq[c] += pj[c] * acc[c];
+        }
+    }
+    pq
 }
 
 impl Pcg {
@@ -106,7 +93,8 @@ impl Pcg {
     /// Solves A X = B for `ncols` columns (column-major, `b.len() == x.len() == n·ncols`),
     /// starting from the values already in `x` (warm start; put zeros there for a cold
     /// start). A must be symmetric positive definite with its full pattern stored and a
-    /// stored, positive diagonal (the Jacobi preconditioner is diag(A)⁻¹).
+    /// stored, positive diagonal (the Jacobi preconditioner is diag(A)⁻¹). Columns are
+    /// processed in blocks of up to 3.
     ///
     /// Errors: [`SolveError::DimensionMismatch`]; [`SolveError::NonFinite`] (matrix, RHS
     /// or initial guess); [`SolveError::NotPositiveDefinite`] (a diagonal entry ≤ 0 or
@@ -133,141 +121,183 @@ impl Pcg {
         check_finite("matrix", a.values())?;
         check_finite("right-hand side", b)?;
         check_finite("initial guess", x)?;
-        let tol = options.tolerance;
         // Jacobi preconditioner
         self.inv_diag.clear();
         self.inv_diag.resize(n, 0.0);
         for j in 0..n {
             let d = a.col(j).get_entry(j).map(|e| e.into_value()).unwrap_or(0.0);
-            if d <= 0.0 {
+            if !(d > 0.0) {
                 return Err(SolveError::NotPositiveDefinite { pivot: j });
             }
             self.inv_diag[j] = 1.0 / d;
         }
-        let len = n * ncols;
-        for v in [&mut self.r, &mut self.z, &mut self.p, &mut self.q] {
-            v.clear();
-            v.resize(len, 0.0);
+        let mut report = PcgReport { column_iterations: Vec::with_capacity(ncols), ..Default::default() };
+        let mut c0 = 0;
+        while c0 < ncols {
+            let k = (ncols - c0).min(3);
+            let bs = &b[c0 * n..(c0 + k) * n];
+            let xs = &mut x[c0 * n..(c0 + k) * n];
+            let (its, res) = match k {
+                1 => self.block::<1>(a, bs, xs, options)?,
+                2 => self.block::<2>(a, bs, xs, options)?,
+                _ => self.block::<3>(a, bs, xs, options)?,
+            };
+            report.column_iterations.extend_from_slice(&its);
+            report.relative_residual = res.iter().copied().fold(report.relative_residual, f64::max);
+            c0 += k;
         }
-        let mut active = vec![true; ncols];
-        let mut iters = vec![0usize; ncols];
-        let mut restarts = vec![0usize; ncols];
-        let mut bnorm = vec![0.0; ncols];
-        let mut rz = vec![0.0; ncols];
-        let mut final_res = vec![0.0; ncols];
-        for c in 0..ncols {
-            bnorm[c] = dot(&b[c * n..(c + 1) * n], &b[c * n..(c + 1) * n]).sqrt();
+        report.iterations = report.column_iterations.iter().copied().max().unwrap_or(0);
+        Ok(report)
+    }
+
+    fn block<const K: usize>(
+        &self,
+        a: &CscMatrix<f64>,
+        b: &[f64],
+        x: &mut [f64],
+        options: &PcgOptions,
+    ) -> Result<(Vec<usize>, Vec<f64>), SolveError> {
+        let n = a.nrows();
+        let (cp, ri, v) = (a.col_offsets(), a.row_indices(), a.values());
+        let dinv = &self.inv_diag;
+        let tol = options.tolerance;
+        let gather = |src: &[f64]| -> Vec<[f64; K]> {
+            (0..n).map(|j| std::array::from_fn(|c| src[c * n + j])).collect()
+        };
+        let mut w = Block::<K> { x: gather(x), b: gather(b), r: vec![[0.0; K]; n], p: vec![[0.0; K]; n], q: vec![[0.0; K]; n] };
+        let mut bnorm = [0.0; K];
+        for bj in &w.b {
+            for c in 0..K {
+                bnorm[c] += bj[c] * bj[c];
+            }
+        }
+        let mut active = [true; K];
+        let mut final_res = [0.0; K];
+        for c in 0..K {
+            bnorm[c] = bnorm[c].sqrt();
             if bnorm[c] == 0.0 {
-                x[c * n..(c + 1) * n].iter_mut().for_each(|v| *v = 0.0);
+                // b = 0 ⇒ x = 0 exactly
+                w.x.iter_mut().for_each(|xj| xj[c] = 0.0);
                 active[c] = false;
             }
         }
-        // r = b − A x, z = M⁻¹ r, p = z
-        let restart = |pcg: &mut Pcg, x: &[f64], act: &[bool], rz: &mut [f64]| {
-            spmv_active(a, x, &mut pcg.q, act);
-            for c in 0..ncols {
-                if !act[c] {
-                    continue;
+        let mut iters = [0usize; K];
+        let mut restarts = [0usize; K];
+        let mut rz = [0.0; K];
+        // r = b − A x, p = M⁻¹ r for the columns in `which`; returns ‖r‖ per column
+        let restart = |w: &mut Block<K>, which: [bool; K], rz: &mut [f64; K]| -> [f64; K] {
+            spmv(cp, ri, v, &w.x, &mut w.q);
+            let mut rr = [0.0; K];
+            for j in 0..n {
+                for c in 0..K {
+                    if which[c] {
+                        let r = w.b[j][c] - w.q[j][c];
+                        w.r[j][c] = r;
+                        w.p[j][c] = r * dinv[j];
+                        rr[c] += r * r;
+                    }
                 }
-                let s = c * n..(c + 1) * n;
-                for i in s.clone() {
-                    pcg.r[i] = b[i] - pcg.q[i];
-                    pcg.z[i] = pcg.r[i] * pcg.inv_diag[i - c * n];
-                    pcg.p[i] = pcg.z[i];
-                }
-                rz[c] = dot(&pcg.r[s.clone()], &pcg.z[s]);
             }
-        };
-        restart(self, x, &active, &mut rz);
-        // columns already converged by the warm start
-        for c in 0..ncols {
-            if active[c] {
-                let rn = dot(&self.r[c * n..(c + 1) * n], &self.r[c * n..(c + 1) * n]).sqrt() / bnorm[c];
-                if rn <= tol {
-                    active[c] = false;
-                    final_res[c] = rn;
+            for c in 0..K {
+                if which[c] {
+                    rz[c] = (0..n).map(|j| w.r[j][c] * w.p[j][c]).sum();
                 }
+            }
+            rr.map(f64::sqrt)
+        };
+        let rn = restart(&mut w, active, &mut rz);
+        for c in 0..K {
+            if active[c] && rn[c] <= tol * bnorm[c] {
+                active[c] = false;
+                final_res[c] = rn[c] / bnorm[c];
             }
         }
-        while active.iter().any(|&a| a) {
-            // q = A p
-            spmv_active(a, &self.p, &mut self.q, &active);
-            let mut need_check = vec![false; ncols];
-            for c in 0..ncols {
+        while active.iter().any(|&t| t) {
+            let pq = spmv(cp, ri, v, &w.p, &mut w.q);
+            let mut alpha = [0.0; K];
+            for c in 0..K {
+                if active[c] {
+                    if !(pq[c] > 0.0 && pq[c].is_finite()) {
+                        return Err(SolveError::CgBreakdown { iteration: iters[c] });
+                    }
+                    alpha[c] = rz[c] / pq[c];
+                    iters[c] += 1;
+                }
+            }
+            // x += αp, r −= αq, and the new ⟨r, M⁻¹r⟩, ⟨r, r⟩
+            let mut rz_new = [0.0; K];
+            let mut rr = [0.0; K];
+            for (((xj, rj), (pj, qj)), &d) in w.x.iter_mut().zip(w.r.iter_mut()).zip(w.p.iter().zip(&w.q)).zip(dinv) {
+                for c in 0..K {
+                    xj[c] += alpha[c] * pj[c];
+                    let r = rj[c] - alpha[c] * qj[c];
+                    rj[c] = r;
+                    rz_new[c] += r * r * d;
+                    rr[c] += r * r;
+                }
+            }
+            let mut check = [false; K];
+            let mut beta = [0.0; K];
+            for c in 0..K {
                 if !active[c] {
                     continue;
                 }
-                let s = c * n..(c + 1) * n;
-                let pq = dot(&self.p[s.clone()], &self.q[s.clone()]);
-                if pq <= 0.0 || !pq.is_finite() {
-                    return Err(SolveError::CgBreakdown { iteration: iters[c] });
-                }
-                let alpha = rz[c] / pq;
-                let mut rr = 0.0;
-                for i in s.clone() {
-                    x[i] += alpha * self.p[i];
-                    self.r[i] -= alpha * self.q[i];
-                    rr += self.r[i] * self.r[i];
-                }
-                iters[c] += 1;
-                if rr.sqrt() <= tol * bnorm[c] {
-                    need_check[c] = true;
-                    continue;
-                }
-                let mut rz_new = 0.0;
-                for i in s.clone() {
-                    let zi = self.r[i] * self.inv_diag[i - c * n];
-                    self.z[i] = zi;
-                    rz_new += self.r[i] * zi;
-                }
-                let beta = rz_new / rz[c];
-                rz[c] = rz_new;
-                for i in s {
-                    self.p[i] = self.z[i] + beta * self.p[i];
+                if rr[c].sqrt() <= tol * bnorm[c] {
+                    check[c] = true;
+                } else {
+                    beta[c] = rz_new[c] / rz[c];
+                    rz[c] = rz_new[c];
                 }
             }
-            if need_check.iter().any(|&v| v) {
-                // true residual of the columns that claim convergence
-                spmv_active(a, x, &mut self.q, &need_check);
-                let mut again = vec![false; ncols];
-                for c in 0..ncols {
-                    if !need_check[c] {
+            // p = M⁻¹ r + β p
+            for ((pj, rj), &d) in w.p.iter_mut().zip(&w.r).zip(dinv) {
+                for c in 0..K {
+                    if active[c] && !check[c] {
+                        pj[c] = rj[c] * d + beta[c] * pj[c];
+                    }
+                }
+            }
+            if check.iter().any(|&t| t) {
+                // the recurrence says converged: verify with the true residual
+                spmv(cp, ri, v, &w.x, &mut w.q);
+                let mut rr = [0.0; K];
+                for (bj, qj) in w.b.iter().zip(&w.q) {
+                    for c in 0..K {
+                        rr[c] += (bj[c] - qj[c]).powi(2);
+                    }
+                }
+                let mut again = [false; K];
+                for c in 0..K {
+                    if !check[c] {
                         continue;
                     }
-                    let s = c * n..(c + 1) * n;
-                    let rr: f64 = s.clone().map(|i| (b[i] - self.q[i]).powi(2)).sum();
-                    let rel = rr.sqrt() / bnorm[c];
-                    if rel <= tol || restarts[c] >= MAX_RESTARTS {
-                        if rel > tol {
-                            return Err(SolveError::NotConverged {
-                                iterations: iters[c],
-                                relative_residual: rel,
-                                tolerance: tol,
-                            });
-                        }
+                    let rel = rr[c].sqrt() / bnorm[c];
+                    if rel <= tol {
                         active[c] = false;
                         final_res[c] = rel;
+                    } else if restarts[c] >= MAX_RESTARTS {
+                        return Err(SolveError::NotConverged { iterations: iters[c], relative_residual: rel, tolerance: tol });
                     } else {
                         restarts[c] += 1;
                         again[c] = true;
                     }
                 }
-                if again.iter().any(|&v| v) {
-                    restart(self, x, &again, &mut rz);
+                if again.iter().any(|&t| t) {
+                    restart(&mut w, again, &mut rz);
                 }
             }
-            for c in 0..ncols {
+            for c in 0..K {
                 if active[c] && iters[c] >= options.max_iterations {
-                    let s = c * n..(c + 1) * n;
-                    let rel = dot(&self.r[s.clone()], &self.r[s]).sqrt() / bnorm[c];
+                    let rel = (0..n).map(|j| w.r[j][c] * w.r[j][c]).sum::<f64>().sqrt() / bnorm[c];
                     return Err(SolveError::NotConverged { iterations: iters[c], relative_residual: rel, tolerance: tol });
                 }
             }
         }
-        Ok(PcgReport {
-            iterations: iters.iter().copied().max().unwrap_or(0),
-            relative_residual: final_res.iter().copied().fold(0.0, f64::max),
-            column_iterations: iters,
-        })
+        for (j, xj) in w.x.iter().enumerate() {
+            for c in 0..K {
+                x[c * n + j] = xj[c];
+            }
+        }
+        Ok((iters.to_vec(), final_res.to_vec()))
     }
 }
