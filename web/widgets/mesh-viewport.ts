@@ -9,6 +9,8 @@ export interface MeshViewport {
   setMesh(positions: Float32Array, indices: Uint32Array, colors?: Float32Array, fit?: boolean): void;
   redraw(): void;
   dispose(): void;
+  /** Called after the user moved the camera (to synchronise other viewports). */
+  onCamera?: () => void;
 }
 
 export async function createMeshViewport(
@@ -55,9 +57,12 @@ export async function createMeshViewport(
   const detach = attachOrbitControls(canvas, {
     orbit: (dx, dy) => viewer.orbit(dx, dy),
     zoom: (f) => viewer.zoom(f),
-    changed: redraw,
+    changed: () => {
+      redraw();
+      vp.onCamera?.();
+    },
   });
-  return {
+  const vp: MeshViewport = {
     viewer,
     canvas,
     setMesh(positions, indices, colors, fit = true) {
@@ -73,4 +78,5 @@ export async function createMeshViewport(
       canvas.remove();
     },
   };
+  return vp;
 }

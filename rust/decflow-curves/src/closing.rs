@@ -100,7 +100,8 @@ impl Chain {
     /// One fused pass: tangent angles from `theta0` (as [`tangent_angles`]), tangents (as
     /// [`tangents`]), closure vector, chain positions from `gamma0` (as
     /// [`crate::reconstruct::chain_positions`]) and, with `MOMENTS`, the moments of the closing
-    /// system. The results are bit-for-bit those of the separate functions.
+    /// system. Same arithmetic as the separate functions, except that sine and cosine share one
+    /// argument reduction (`crate::trig`, within an ulp of the library functions).
     pub fn eval<const MOMENTS: bool>(&mut self, theta0: f64, phi: &[f64], lengths: &[f64], dual: &[f64], gamma0: V2) {
         let n = phi.len();
         self.t.resize(n, [0.0; 2]);
@@ -122,7 +123,7 @@ impl Chain {
                     mom[5] += w * qy * qy;
                 }
             }
-            let (s, co) = theta.sin_cos();
+            let (s, co) = crate::trig::sin_cos(theta);
             let l = lengths[k];
             let t = [l * co, l * s];
             self.t[k] = t;
@@ -260,7 +261,7 @@ pub(crate) fn close_curvature_into(
 #[inline]
 fn small_sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > 0.05 {
-        return x.sin_cos();
+        return crate::trig::sin_cos(x);
     }
     let x2 = x * x;
     let s = x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));

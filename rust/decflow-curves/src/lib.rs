@@ -37,6 +37,7 @@ pub mod report;
 pub mod resample;
 pub mod rng;
 pub mod stability;
+mod trig;
 mod vec2;
 
 pub use error::{FlowError, PolygonError};

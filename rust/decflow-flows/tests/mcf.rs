@@ -535,3 +535,71 @@ fn benchmark_case_runs_and_reports_symbolic_reuse() {
     assert_eq!(MCF_CASES.len(), 6);
 }
 
+
+#[test]
+fn cotan_laplacian_stays_psd_on_a_sliver_triangle() {
+    // angles (ε, ε, π − 2ε): per-corner clamping (decflow-dec) makes the 3×3 stiffness
+    // indefinite; the per-face floor of this crate keeps it PSD (see operators docs)
+    let mesh = TriangleMesh::new(3, vec![[0, 1, 2]]).unwrap();
+    let p = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 5e-11, 0.0]];
+    let eig = |l: &CscMatrix<f64>| nalgebra::DMatrix::from(l).symmetric_eigen().eigenvalues.min();
+    let (l, _) = laplacian_and_mass(&mesh, &p, Laplacian::Cotan).unwrap();
+    let scale = l.values().iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(eig(&l) >= -1e-9 * scale, "ours: λmin = {}", eig(&l));
+    let reference = declap::cotan_laplacian(&mesh, &p).unwrap();
+    assert!(eig(&reference) < -1e-3 * scale, "per-corner clamp was expected to be indefinite");
+    // and a flow over such a face with a large step works
+    let (m, mut q) = examples::noisy_sphere(2, 0.3, 1);
+    let mut faces = m.faces().to_vec();
+    let o = q.len() as u32;
+    q.extend([[3.0, 0.0, 0.0], [4.0, 0.0, 0.0], [3.5, 5e-11, 0.0]]);
+    faces.push([o, o + 1, o + 2]);
+    let mesh = TriangleMesh::new(q.len(), faces).unwrap();
+    let mut f = ImplicitMcf::new(mesh, q, opts(Laplacian::Cotan, Normalization::None, SolverChoice::Direct)).unwrap();
+    f.step(1e3 * f.h2()).unwrap();
+    assert!(all_finite(f.positions()));
+}
+
+/// Ad-hoc native timing of one step per benchmark size (not a test of correctness):
+/// `cargo test --release -p decflow-flows --test mcf -- --ignored --nocapture timing`
+/// (`DECFLOW_TIMING_LEVELS=5,6` to choose icosphere levels).
+#[test]
+#[ignore]
+fn timing_one_step_per_benchmark_size() {
+    use decflow_flows::bench::McfStepBench;
+    use std::time::Instant;
+    let levels: Vec<u32> = std::env::var("DECFLOW_TIMING_LEVELS")
+        .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
+        .unwrap_or_else(|_| vec![5, 6, 7]);
+    for &level in &levels {
+        for (ratio, solver) in [(1.0, SolverChoice::Auto), (1.0, SolverChoice::Direct), (100.0, SolverChoice::Auto), (100.0, SolverChoice::Cg)] {
+            let mut b = McfStepBench::new(level, ratio, solver);
+            for it in 0..3 {
+                let mut marks: Vec<(Phase, f64)> = Vec::new();
+                let start = Instant::now();
+                let c = b.run_with_marks(&mut |p| marks.push((p, start.elapsed().as_secs_f64())));
+                let total = start.elapsed().as_secs_f64();
+                assert!(c.is_finite());
+                let r = b.last_report().unwrap();
+                let mut prev = 0.0;
+                let parts: Vec<String> = marks
+                    .iter()
+                    .map(|(p, t)| {
+                        let s = format!("{p:?} {:.1}", (t - prev) * 1e3);
+                        prev = *t;
+                        s
+                    })
+                    .collect();
+                eprintln!(
+                    "level {level} ({} V) t = {ratio}h² {solver:?} run {it}: {:.1} ms [{}] solver {} cg_it {} symbolic_reused {}",
+                    b.n_vertices(),
+                    total * 1e3,
+                    parts.join(", "),
+                    r.solver,
+                    r.cg_iterations,
+                    r.symbolic_reused
+                );
+            }
+        }
+    }
+}

@@ -131,7 +131,7 @@ fn non_finite_input_is_refused_with_a_readable_message() {
     let mut x = vec![0.0; b.len()];
     let e = Pcg::new().solve(&a, &b, &mut x, 3, &PcgOptions::default()).unwrap_err();
     assert!(matches!(e, SolveError::NonFinite { what: "matrix", .. }));
-    let e = s.solve_in_place(&mut vec![0.0; 7], 3).unwrap_err();
+    let e = s.solve_in_place(&mut [0.0; 7], 3).unwrap_err();
     assert!(matches!(e, SolveError::DimensionMismatch { .. }) || matches!(e, SolveError::NotFactored));
 }
 
@@ -184,7 +184,7 @@ fn pcg_handles_zero_columns_any_column_count_and_reports_non_convergence() {
     let n = a.nrows();
     // 5 columns: x, y, z, 0, x again (blocks of 3 + 2)
     let mut b5 = b.clone();
-    b5.extend(std::iter::repeat(0.0).take(n));
+    b5.extend(std::iter::repeat_n(0.0, n));
     b5.extend_from_slice(&b[..n]);
     let mut x5 = vec![1.0; 5 * n];
     let rep = Pcg::new().solve(&a, &b5, &mut x5, 5, &PcgOptions::default()).unwrap();

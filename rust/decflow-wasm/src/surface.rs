@@ -73,6 +73,13 @@ impl SurfaceFlow {
         self.inner.h2()
     }
 
+    /// The operator's natural time unit: h² for the cotan and scale-dependent umbrella
+    /// Laplacians, 1 for the (dimensionless) umbrella; scale-free steps are multiples of it.
+    #[wasm_bindgen(js_name = timeUnit)]
+    pub fn time_unit(&self) -> f64 {
+        self.inner.time_unit()
+    }
+
     /// One backward-Euler step of size `t` (world units). Returns the step report as JSON; on
     /// failure throws and keeps the last good positions.
     pub fn step(&mut self, t: f64) -> Result<String, JsError> {

@@ -2,9 +2,12 @@
 import { guard, type Kernels, type Mesh, type MeshData } from '../../wasm/kernels';
 
 export const EXAMPLES: Record<string, { label: string; make: (k: Kernels) => MeshData }> = {
-  blob: { label: 'bumpy blob', make: (k) => k.bumpySphere(5, 0.3) },
-  sphere: { label: 'icosphere', make: (k) => k.icosphere(4) },
-  torus: { label: 'torus', make: (k) => k.torusMesh(1, 0.4, 96, 48) },
+  'noisy-sphere': { label: 'noisy sphere (2.6k V)', make: (k) => k.exampleSurface('noisy-sphere', 4) },
+  'noisy-torus': { label: 'noisy torus (2k V)', make: (k) => k.exampleSurface('noisy-torus', 3) },
+  'bumpy-blob': { label: 'bumpy blob (10k V)', make: (k) => k.exampleSurface('bumpy-blob', 5) },
+  'noisy-sphere-41k': { label: 'noisy sphere (41k V)', make: (k) => k.exampleSurface('noisy-sphere', 6) },
+  'noisy-sphere-164k': { label: 'noisy sphere (164k V)', make: (k) => k.exampleSurface('noisy-sphere', 7) },
+  torus: { label: 'smooth torus (4.6k V)', make: (k) => k.torusMesh(1, 0.4, 96, 48) },
 };
 
 export function loadExample(k: Kernels, id: string): Mesh {

@@ -1,12 +1,17 @@
-// Surfaces lab: pick a generated example or open / drop an OBJ file, see it drawn by wgpu, read
-// its topology and problems in the info panel, highlight offending simplices.
+// Surfaces lab: pick a generated example or open / drop an OBJ file, run implicit mean curvature
+// flow with two or three Laplacians side by side (Desbrun et al. 1999), each panel in its own
+// Worker, read the mesh's topology and problems in the info panel.
+import { formatHash, parseHash } from '../../app/router';
 import { guard, type Kernels, type Mesh } from '../../wasm/kernels';
 import { backendPreference, loadRenderer } from '../../wasm/renderer';
 import { attachFileDrop } from '../../widgets/file-drop';
-import { createMeshViewport, type MeshViewport } from '../../widgets/mesh-viewport';
+import { createMeshViewport } from '../../widgets/mesh-viewport';
+import type { FlowOptions } from '../../workers/surface-flow-protocol';
+import { EXAMPLES, loadExample } from './examples';
+import { FlowPanel, type PanelMesh } from './flow-panel';
 import { renderInfoPanel } from './info-panel';
 import { problemVertices, type MeshInfo, type MeshProblem } from './mesh-info';
-import { EXAMPLES, loadExample } from './examples';
+import { settingsFromParams, settingsToParams, type SurfaceSettings } from './settings';
 
 export interface GpuReport {
   backend?: string;
@@ -22,134 +27,302 @@ export interface SurfacesLab {
 
 /** The lab's state, in one place. */
 interface SurfaceState {
+  settings: SurfaceSettings;
   name: string;
-  positions: Float64Array;
-  faces: Uint32Array;
-  info: MeshInfo;
+  mesh?: PanelMesh;
+  info?: MeshInfo;
   highlight: MeshProblem | null;
+  playing: boolean;
 }
 
 const BASE = [0.8, 0.62, 0.38];
 const MARK = [0.9, 0.12, 0.1];
 
-function unavailable(container: HTMLElement, why: string): void {
+function unavailable(container: HTMLElement, why: string, first: boolean): void {
   const box = document.createElement('div');
   box.className = 'message';
-  box.id = 'gpu-unavailable';
+  if (first) box.id = 'gpu-unavailable';
   box.setAttribute('role', 'alert');
   const h = document.createElement('h3');
   h.textContent = '3D view unavailable';
   const p = document.createElement('p');
   p.textContent = `This browser gave decflow neither WebGPU nor WebGL2, so meshes cannot be drawn here. ${why}`;
   const p2 = document.createElement('p');
-  p2.textContent =
-    'Try a current Chrome, Edge or Firefox with hardware acceleration enabled. Mesh information below, the Curves lab and the command-line tool still work.';
+  p2.textContent = 'Flows still run (numbers and plots below); the Curves lab and the command-line tool work too.';
   box.append(h, p, p2);
   container.replaceChildren(box);
 }
 
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Record<string, unknown> = {}, label?: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  Object.assign(e, props);
+  if (label) e.setAttribute('aria-label', label);
+  return e;
+}
+
+function labeled(text: string, control: HTMLElement): HTMLLabelElement {
+  const l = document.createElement('label');
+  l.append(text, ' ', control);
+  return l;
+}
+
 export function createSurfacesLab(root: HTMLElement, kernels: Kernels): SurfacesLab {
-  const bar = document.createElement('div');
-  bar.className = 'toolbar';
-  const title = document.createElement('h2');
-  title.textContent = 'Surfaces';
-  const select = document.createElement('select');
-  select.id = 'surface-example';
-  select.setAttribute('aria-label', 'example mesh');
+  const state: SurfaceState = {
+    settings: settingsFromParams(parseHash(location.hash).params),
+    name: '',
+    highlight: null,
+    playing: false,
+  };
+  const s = state.settings;
+
+  // Row 1: source.
+  const select = el('select', { id: 'surface-example' }, 'example mesh');
   for (const [id, ex] of Object.entries(EXAMPLES)) select.append(new Option(ex.label, id));
-  const message = document.createElement('span');
-  message.className = 'lab-message';
-  message.id = 'surface-message';
+  select.append(new Option('(file)', ''));
+  const message = el('span', { className: 'lab-message', id: 'surface-message' });
   message.setAttribute('role', 'status');
-  const body = document.createElement('div');
-  body.className = 'lab-body';
-  const view = document.createElement('div');
-  view.className = 'viewport';
-  view.id = 'surface-viewport';
-  const aside = document.createElement('aside');
-  aside.className = 'info-panel';
-  aside.id = 'mesh-info';
-  body.append(view, aside);
-  const picker = attachFileDrop(root, {
-    accept: '.obj,text/plain',
-    label: 'Open OBJ…',
-    onFile: (name, bytes) => loadObj(name, bytes),
+  const picker = attachFileDrop(root, { accept: '.obj,text/plain', label: 'Open OBJ…', onFile: (n, b) => loadObj(n, b) });
+  const bar = el('div', { className: 'toolbar' });
+  bar.append(el('h2', { textContent: 'Surfaces' }), select, picker,
+    el('span', { className: 'hint', textContent: 'or drop an .obj file here' }), message);
+
+  // Row 2: flow controls.
+  const play = el('button', { type: 'button', textContent: 'Play', id: 'surface-play' });
+  const step = el('button', { type: 'button', textContent: 'Step', id: 'surface-step' });
+  const reset = el('button', { type: 'button', textContent: 'Reset', id: 'surface-reset' });
+  const cancel = el('button', { type: 'button', textContent: 'Cancel', id: 'surface-cancel', className: 'cancel' });
+  const tInput = el('input', { type: 'number', min: '0.001', step: 'any', value: String(s.tOverH2), id: 'surface-t' }, 'time step in units of h²');
+  const count = el('select', { id: 'surface-panels' }, 'number of panels');
+  for (const n of [1, 2, 3]) count.append(new Option(String(n), String(n)));
+  count.value = String(s.operators.length);
+  const norm = el('select', { id: 'surface-normalize' }, 'normalisation');
+  for (const n of ['none', 'center', 'volume', 'area']) norm.append(new Option(n, n));
+  norm.value = s.normalize;
+  const fixed = el('input', { type: 'checkbox', checked: s.fixedLaplacian, id: 'surface-fixed' });
+  const fixbd = el('input', { type: 'checkbox', checked: s.fixBoundary, id: 'surface-fixbd' });
+  const color = el('select', { id: 'surface-color' }, 'colour map');
+  for (const [v, t] of [['none', 'none'], ['mean-curvature', 'mean curvature'], ['displacement', 'displacement']]) color.append(new Option(t, v));
+  color.value = s.colorMap;
+  const wire = el('input', { type: 'checkbox', checked: s.wireframe, id: 'surface-wire' });
+  const controls = el('div', { className: 'toolbar flow-controls' });
+  controls.append(play, step, reset, cancel, labeled('t / h²', tInput), labeled('panels', count), labeled('normalise', norm),
+    labeled('fixed L', fixed), labeled('fix boundary', fixbd), labeled('colour', color), labeled('wireframe', wire));
+
+  const panelsHost = el('div', { className: 'panels' });
+  const aside = el('aside', { className: 'info-panel', id: 'mesh-info' });
+  const body = el('div', { className: 'lab-body' });
+  body.append(panelsHost, aside);
+  root.append(bar, controls, body);
+
+  const options = (): Omit<FlowOptions, 'laplacian'> => ({
+    fixedLaplacian: s.fixedLaplacian,
+    normalize: s.normalize,
+    fixBoundary: s.fixBoundary,
+    solver: s.solver,
   });
-  const hint = document.createElement('span');
-  hint.className = 'hint';
-  hint.textContent = 'or drop an .obj file here · drag to rotate, wheel to zoom';
-  bar.append(title, select, picker, hint, message);
-  root.append(bar, body);
-
-  let state: SurfaceState | undefined;
-  let viewport: MeshViewport | undefined;
-
-  const colors = (s: SurfaceState): Float32Array | undefined => {
-    if (!s.highlight) return undefined;
-    const n = s.positions.length / 3;
-    const c = new Float32Array(3 * n);
-    for (let i = 0; i < n; i++) c.set(BASE, 3 * i);
-    for (const v of problemVertices(s.highlight, s.faces)) if (v < n) c.set(MARK, 3 * v);
-    return c;
-  };
-  const draw = (fit: boolean) => {
-    if (!state || !viewport) return;
-    viewport.setMesh(new Float32Array(state.positions), state.faces, colors(state), fit);
-    view.dataset.ready = 'true';
-  };
-  const setMesh = (name: string, mesh: Mesh) => {
-    const info = JSON.parse(mesh.infoJson()) as MeshInfo;
-    state = { name, positions: mesh.positions, faces: mesh.faces, info, highlight: null };
-    mesh.free();
-    root.dataset.mesh = name;
-    renderInfoPanel(aside, name, info, (p) => {
-      if (!state) return;
-      state.highlight = p;
-      draw(false);
-    });
-    draw(true);
+  const saveUrl = () => {
+    s.operators = panels.map((p) => p.operator);
+    const route = parseHash(location.hash);
+    if (route.lab !== 'surfaces') return;
+    history.replaceState(null, '', formatHash({ lab: 'surfaces', params: settingsToParams(s) }));
   };
   const report = (text: string, isError = false) => {
     message.textContent = text;
     message.classList.toggle('err', isError);
   };
-  function loadObj(name: string, bytes: Uint8Array) {
+
+  // Panels and their viewports.
+  let panels: FlowPanel[] = [];
+  let renderer: Awaited<ReturnType<typeof loadRenderer>> | undefined;
+  let gpuError: string | undefined;
+  const syncCamera = (from: FlowPanel) => {
+    const cam = from.viewport!.viewer.getCamera();
+    for (const p of panels) if (p !== from && p.viewport) (p.viewport.viewer.setCamera(cam), p.viewport.redraw());
+  };
+  const highlightColors = (): Float32Array | undefined => {
+    if (!state.highlight || !state.mesh) return undefined;
+    const n = state.mesh.positions.length / 3;
+    const c = new Float32Array(3 * n);
+    for (let i = 0; i < n; i++) c.set(BASE, 3 * i);
+    for (const v of problemVertices(state.highlight, state.mesh.faces)) if (v < n) c.set(MARK, 3 * v);
+    return c;
+  };
+  const showMesh = (p: FlowPanel, fit: boolean) => {
+    if (!p.viewport || !state.mesh) return;
+    const m = p.current ?? state.mesh;
+    p.viewport.setMesh(new Float32Array(m.positions), m.faces, highlightColors(), fit);
+    p.viewport.viewer.setWireframe(s.wireframe);
+    if (p.index === 0) panelsHost.querySelector<HTMLElement>('#surface-viewport')?.setAttribute('data-ready', 'true');
+  };
+  const attachViewport = async (p: FlowPanel) => {
+    if (!renderer) return;
     try {
-      setMesh(name, guard('reading the OBJ file', () => kernels.Mesh.fromObjBytes(bytes)));
-      report(`loaded ${name}`);
-      select.value = '';
+      p.viewport = await createMeshViewport(renderer, p.viewHost, backendPreference());
+      p.viewport.onCamera = () => syncCamera(p);
+      showMesh(p, true);
+      if (panels[0]?.viewport && p !== panels[0]) (p.viewport.viewer.setCamera(panels[0].viewport.viewer.getCamera()), p.viewport.redraw());
     } catch (e) {
-      // Bad input loses nothing: the previous mesh stays on screen.
-      report(`${name}: ${e instanceof Error ? e.message : String(e)}`, true);
+      gpuError = e instanceof Error ? e.message : String(e);
+      unavailable(p.viewHost, gpuError, p.index === 0);
     }
+  };
+  const makePanels = async (n: number) => {
+    while (panels.length > n) panels.pop()!.dispose();
+    while (panels.length < n) {
+      const i = panels.length;
+      const p = new FlowPanel(panelsHost, i, s.operators[i] ?? (['umbrella', 'scale-umbrella', 'cotan'] as const)[i], () => {
+        saveUrl();
+        if (state.mesh) void p.load(state.mesh, options());
+        showMesh(p, false);
+      });
+      if (i === 0) p.viewHost.id = 'surface-viewport';
+      const exp = el('button', { type: 'button', textContent: 'Export OBJ', className: 'export-obj' });
+      exp.addEventListener('click', () => exportObj(p));
+      p.root.querySelector('header')!.append(exp);
+      panels.push(p);
+      if (gpuError) unavailable(p.viewHost, gpuError, i === 0);
+      else await attachViewport(p);
+      if (state.mesh) await p.load(state.mesh, options());
+    }
+    saveUrl();
+  };
+
+  const exportObj = (p: FlowPanel) => {
+    if (!p.current) return;
+    const text = guard('export', () => {
+      const m = kernels.Mesh.fromArrays(p.current!.positions, p.current!.faces);
+      const t = m.toObj();
+      m.free();
+      return t;
+    });
+    const a = el('a', { href: URL.createObjectURL(new Blob([text], { type: 'text/plain' })) });
+    a.download = `${state.name.replace(/\.obj$/i, '')}-${p.operator}-step${p.report?.step ?? 0}.obj`;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  };
+
+  const setMesh = async (name: string, mesh: Mesh) => {
+    stop();
+    const info = JSON.parse(mesh.infoJson()) as MeshInfo;
+    state.name = name;
+    state.mesh = { positions: mesh.positions, faces: mesh.faces };
+    state.info = info;
+    state.highlight = null;
+    mesh.free();
+    root.dataset.mesh = name;
+    renderInfoPanel(aside, name, info, (pr) => {
+      state.highlight = pr;
+      panels.forEach((p) => showMesh(p, false));
+    });
+    for (const p of panels) {
+      p.current = undefined;
+      p.report = undefined;
+      showMesh(p, true);
+    }
+    await Promise.all(panels.map((p) => p.load(state.mesh!, options())));
+  };
+  function loadObj(name: string, bytes: Uint8Array) {
+    let mesh: Mesh;
+    try {
+      mesh = guard('reading the OBJ file', () => kernels.Mesh.fromObjBytes(bytes));
+    } catch (e) {
+      // Bad input loses nothing: the previous mesh stays.
+      report(`${name}: ${e instanceof Error ? e.message : String(e)}`, true);
+      return;
+    }
+    report(`loaded ${name}`);
+    select.value = '';
+    void setMesh(name, mesh);
   }
   const showExample = (id: string) => {
     try {
-      setMesh(EXAMPLES[id].label, loadExample(kernels, id));
+      s.mesh = id;
+      void setMesh(EXAMPLES[id].label, loadExample(kernels, id));
       report('');
+      saveUrl();
     } catch (e) {
       report(e instanceof Error ? e.message : String(e), true);
     }
   };
+
+  // Stepping: all panels in lockstep.
+  const stepAll = () => Promise.all(panels.map((p) => p.run(s.tOverH2, 1, s.colorMap)));
+  function stop() {
+    state.playing = false;
+    play.textContent = 'Play';
+    root.classList.remove('playing');
+  }
+  const loop = async () => {
+    while (state.playing) {
+      await stepAll();
+      if (panels.every((p) => p.root.dataset.state === 'failed')) stop();
+      await new Promise((r) => requestAnimationFrame(r));
+    }
+  };
+  play.addEventListener('click', () => {
+    if (state.playing) return stop();
+    state.playing = true;
+    play.textContent = 'Pause';
+    root.classList.add('playing');
+    void loop();
+  });
+  step.addEventListener('click', () => {
+    stop();
+    void stepAll();
+  });
+  reset.addEventListener('click', () => {
+    stop();
+    panels.forEach((p) => void p.reset(options()));
+  });
+  cancel.addEventListener('click', () => {
+    stop();
+    panels.forEach((p) => void p.cancel(options()));
+  });
+  const reload = () => {
+    saveUrl();
+    stop();
+    if (state.mesh) panels.forEach((p) => void p.load(p.current ?? state.mesh!, options(), true));
+  };
+  tInput.addEventListener('change', () => {
+    const v = Number(tInput.value);
+    if (Number.isFinite(v) && v > 0) s.tOverH2 = v;
+    else tInput.value = String(s.tOverH2);
+    saveUrl();
+  });
+  norm.addEventListener('change', () => ((s.normalize = norm.value as SurfaceSettings['normalize']), reload()));
+  fixed.addEventListener('change', () => ((s.fixedLaplacian = fixed.checked), reload()));
+  fixbd.addEventListener('change', () => ((s.fixBoundary = fixbd.checked), reload()));
+  color.addEventListener('change', () => {
+    s.colorMap = color.value as SurfaceSettings['colorMap'];
+    saveUrl();
+    // Fields arrive with the next step; show the plain mesh until then.
+    panels.forEach((p) => p.redrawField(s.colorMap));
+  });
+  wire.addEventListener('change', () => {
+    s.wireframe = wire.checked;
+    saveUrl();
+    panels.forEach((p) => (p.viewport?.viewer.setWireframe(s.wireframe), p.viewport?.redraw()));
+  });
+  count.addEventListener('change', () => void makePanels(Number(count.value)));
   select.addEventListener('change', () => select.value && showExample(select.value));
-  showExample(select.value);
 
   const gpu: Promise<GpuReport> = (async () => {
     try {
-      const renderer = await loadRenderer();
-      viewport = await createMeshViewport(renderer, view, backendPreference());
-      draw(true);
-      return { backend: viewport.viewer.backend, reason: viewport.viewer.reason, adapter: viewport.viewer.adapter };
+      renderer = await loadRenderer();
     } catch (e) {
-      const why = e instanceof Error ? e.message : String(e);
-      unavailable(view, why);
-      return { error: why };
+      gpuError = e instanceof Error ? e.message : String(e);
     }
+    await makePanels(s.operators.length);
+    const id = EXAMPLES[s.mesh] ? s.mesh : 'noisy-sphere';
+    select.value = id;
+    showExample(id);
+    const v = panels[0]?.viewport?.viewer;
+    return v ? { backend: v.backend, reason: v.reason, adapter: v.adapter } : { error: gpuError ?? 'no viewport' };
   })();
 
   return {
     show() {
-      viewport?.redraw();
+      panels.forEach((p) => p.viewport?.redraw());
     },
     gpu,
   };

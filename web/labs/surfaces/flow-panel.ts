@@ -1,0 +1,211 @@
+// One flow panel of the Surfaces lab: an operator choice, a viewport, live numbers and plots, and
+// a Worker that runs the flow. The panel keeps the last good state it received, so a failed or
+// cancelled step loses nothing.
+import { colorize } from '../../widgets/colormap';
+import type { MeshViewport } from '../../widgets/mesh-viewport';
+import { SeriesPlots } from '../../widgets/series-plots';
+import type { ColorField, FlowOptions, FlowReport, FromWorker, ToWorker } from '../../workers/surface-flow-protocol';
+
+export const OPERATORS: Record<FlowOptions['laplacian'], string> = {
+  cotan: 'cotan (curvature flow)',
+  umbrella: 'umbrella',
+  'scale-umbrella': 'scale-dependent umbrella',
+};
+
+export interface PanelMesh {
+  positions: Float64Array;
+  faces: Uint32Array;
+}
+
+const fmt = (v: number | undefined, d = 5) => (v === undefined || !Number.isFinite(v) ? '—' : Number(v.toPrecision(d)).toString());
+
+export class FlowPanel {
+  readonly root = document.createElement('section');
+  readonly viewHost = document.createElement('div');
+  readonly select = document.createElement('select');
+  private readonly numbers = document.createElement('div');
+  private readonly status = document.createElement('div');
+  private readonly plots: SeriesPlots;
+  private worker?: Worker;
+  private input?: PanelMesh;
+  /** Last good state (float64) and the faces it belongs to. */
+  current?: PanelMesh;
+  viewport?: MeshViewport;
+  report?: FlowReport;
+  private field?: Float32Array;
+  private pending?: { resolve: () => void; onStep?: () => void };
+
+  constructor(parent: HTMLElement, readonly index: number, operator: FlowOptions['laplacian'], onOperator: () => void) {
+    this.root.className = 'flow-panel';
+    this.root.dataset.panel = String(index);
+    const head = document.createElement('header');
+    this.select.setAttribute('aria-label', `operator of panel ${index + 1}`);
+    for (const [id, label] of Object.entries(OPERATORS)) this.select.append(new Option(label, id));
+    this.select.value = operator;
+    this.select.addEventListener('change', onOperator);
+    this.status.className = 'panel-status';
+    head.append(this.select, this.status);
+    this.viewHost.className = 'viewport';
+    this.numbers.className = 'panel-numbers';
+    this.root.append(head, this.viewHost, this.numbers);
+    this.plots = new SeriesPlots(this.root, [
+      { key: 'volume', label: 'volume' },
+      { key: 'area', label: 'area' },
+      { key: 'willmore', label: 'Willmore W' },
+    ]);
+    parent.append(this.root);
+  }
+
+  get operator(): FlowOptions['laplacian'] {
+    return this.select.value as FlowOptions['laplacian'];
+  }
+
+  /** Start (or restart) the worker on a mesh. Resolves when the flow is set up. */
+  load(mesh: PanelMesh, options: Omit<FlowOptions, 'laplacian'>, keepInput = false): Promise<void> {
+    if (!keepInput) this.input = mesh;
+    this.current = mesh;
+    this.worker?.terminate();
+    this.worker = new Worker(new URL('../../workers/surface-flow.worker.ts', import.meta.url), { type: 'module' });
+    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
+    this.worker.onerror = (e) => this.fail(`worker error: ${e.message}`);
+    if (!keepInput) this.plots.clear();
+    this.setState('idle', '');
+    return new Promise((resolve) => {
+      this.pending = { resolve };
+      const msg: ToWorker = {
+        type: 'init',
+        positions: mesh.positions.slice(),
+        faces: mesh.faces.slice(),
+        options: { ...options, laplacian: this.operator },
+      };
+      this.worker!.postMessage(msg);
+    });
+  }
+
+  /** Back to the input mesh. */
+  reset(options: Omit<FlowOptions, 'laplacian'>): Promise<void> {
+    if (!this.input) return Promise.resolve();
+    this.draw(this.input.positions, undefined);
+    return this.load(this.input, options);
+  }
+
+  /** Run `steps` steps; resolves after the last one (or an error). */
+  run(tOverH2: number, steps: number, colorMap: ColorField, onStep?: () => void): Promise<void> {
+    if (!this.worker || this.root.dataset.state === 'failed') return Promise.resolve();
+    this.setState('running', '');
+    const busy = setTimeout(() => this.root.classList.add('busy'), 200);
+    return new Promise<void>((resolve) => {
+      this.pending = {
+        resolve: () => {
+          clearTimeout(busy);
+          this.root.classList.remove('busy');
+          resolve();
+        },
+        onStep,
+      };
+      const msg: ToWorker = { type: 'run', tOverH2, steps, colorMap };
+      this.worker!.postMessage(msg);
+    });
+  }
+
+  /** Stop a running step now: the worker is replaced by a fresh one on the last good state. */
+  cancel(options: Omit<FlowOptions, 'laplacian'>): Promise<void> {
+    const p = this.pending;
+    this.pending = undefined;
+    p?.resolve();
+    this.root.classList.remove('busy');
+    if (!this.current) return Promise.resolve();
+    const step = this.report?.step ?? 0;
+    return this.load(this.current, options, true).then(() => this.setState('idle', `cancelled; kept step ${step}`));
+  }
+
+  private receive(m: FromWorker): void {
+    if (m.type === 'ready') {
+      if (!this.report || this.report.step === 0 || this.input === this.current) {
+        this.report = m.report;
+        this.plots.push(0, m.report as unknown as Record<string, number>);
+      }
+      this.showNumbers();
+      this.pending?.resolve();
+    } else if (m.type === 'step') {
+      const prev = this.report?.step ?? 0;
+      this.report = { ...m.report, step: prev + 1 };
+      this.current = { positions: m.positions, faces: this.current!.faces };
+      this.field = m.field;
+      this.draw(this.current.positions, this.field);
+      this.plots.push(this.report.step, this.report as unknown as Record<string, number>);
+      this.showNumbers();
+      this.root.dataset.steps = String(this.report.step);
+      this.pending?.onStep?.();
+    } else if (m.type === 'done') {
+      this.setState('idle', '');
+      const p = this.pending;
+      this.pending = undefined;
+      p?.resolve();
+    } else if (m.type === 'error') {
+      this.fail(m.message);
+    }
+  }
+
+  private fail(message: string): void {
+    this.setState('failed', `stopped: ${message} — kept the last good mesh; try a smaller step`);
+    const p = this.pending;
+    this.pending = undefined;
+    p?.resolve();
+  }
+
+  private setState(state: 'idle' | 'running' | 'failed', text: string): void {
+    this.root.dataset.state = state;
+    this.status.textContent = text;
+    this.status.classList.toggle('err', state === 'failed');
+  }
+
+  /** Redraw this panel's mesh (positions float64, optional per-vertex scalar field). */
+  draw(positions: Float64Array, field: Float32Array | undefined, kind: ColorField = 'none'): void {
+    if (!this.viewport) return;
+    const colors = field ? colorize(field, kind === 'displacement' ? 'sequential' : 'diverging') : new Float32Array(0);
+    this.viewport.viewer.update(new Float32Array(positions), colors.length ? colors : baseColors(positions.length / 3));
+    this.viewport.redraw();
+  }
+
+  redrawField(kind: ColorField): void {
+    if (this.current) this.draw(this.current.positions, kind === 'none' ? undefined : this.field, kind);
+  }
+
+  private showNumbers(): void {
+    const r = this.report;
+    if (!r) return;
+    const items: [string, string, string][] = [
+      ['step', 'step', String(r.step)],
+      ['volume', 'volume', fmt(r.volume)],
+      ['area', 'area', fmt(r.area)],
+      ['willmore', 'W', fmt(r.willmore)],
+      ['solver', 'solver', r.solver ? `${r.solver}${r.solver === 'cg' ? ` (${r.cg_iterations} it)` : r.symbolic_reused ? ' (reused)' : ''}` : '—'],
+      ['seconds', 'time', r.seconds === undefined ? '—' : `${(r.seconds * 1000).toFixed(0)} ms`],
+    ];
+    this.numbers.replaceChildren(
+      ...items.map(([key, label, value]) => {
+        const span = document.createElement('span');
+        span.dataset.metric = key;
+        span.dataset.value = String((r as unknown as Record<string, unknown>)[key] ?? '');
+        span.textContent = `${label} ${value}`;
+        return span;
+      }),
+    );
+  }
+
+  dispose(): void {
+    this.worker?.terminate();
+    this.viewport?.dispose();
+    this.root.remove();
+  }
+}
+
+let base: Float32Array | undefined;
+function baseColors(n: number): Float32Array {
+  if (!base || base.length !== 3 * n) {
+    base = new Float32Array(3 * n);
+    for (let i = 0; i < n; i++) base.set([0.8, 0.62, 0.38], 3 * i);
+  }
+  return base;
+}

@@ -1,0 +1,63 @@
+// Surfaces lab settings and their URL form (`#/surfaces?mesh=…&ops=…&t=…`), so a link reproduces
+// an experiment. Unknown or bad values fall back to the defaults.
+import type { ColorField, FlowOptions } from '../../workers/surface-flow-protocol';
+
+export interface SurfaceSettings {
+  mesh: string;
+  operators: FlowOptions['laplacian'][];
+  tOverH2: number;
+  normalize: FlowOptions['normalize'];
+  fixedLaplacian: boolean;
+  fixBoundary: boolean;
+  solver: FlowOptions['solver'];
+  colorMap: ColorField;
+  wireframe: boolean;
+}
+
+export const DEFAULTS: SurfaceSettings = {
+  mesh: 'noisy-sphere',
+  operators: ['umbrella', 'scale-umbrella', 'cotan'],
+  tOverH2: 1,
+  normalize: 'volume',
+  fixedLaplacian: false,
+  fixBoundary: false,
+  solver: 'auto',
+  colorMap: 'none',
+  wireframe: false,
+};
+
+const LAPS = ['cotan', 'umbrella', 'scale-umbrella'] as const;
+const NORMS = ['none', 'center', 'volume', 'area'] as const;
+const SOLVERS = ['auto', 'direct', 'cg'] as const;
+const COLORS = ['none', 'mean-curvature', 'displacement'] as const;
+const pick = <T extends string>(v: string | null, allowed: readonly T[], d: T): T => (v && (allowed as readonly string[]).includes(v) ? (v as T) : d);
+
+export function settingsFromParams(p: URLSearchParams): SurfaceSettings {
+  const ops = (p.get('ops') ?? '').split(',').filter((o) => (LAPS as readonly string[]).includes(o)) as FlowOptions['laplacian'][];
+  const t = Number(p.get('t'));
+  return {
+    mesh: p.get('mesh') || DEFAULTS.mesh,
+    operators: ops.length >= 1 && ops.length <= 3 ? ops : DEFAULTS.operators,
+    tOverH2: Number.isFinite(t) && t > 0 ? t : DEFAULTS.tOverH2,
+    normalize: pick(p.get('norm'), NORMS, DEFAULTS.normalize),
+    fixedLaplacian: p.get('fixed') === '1',
+    fixBoundary: p.get('fixbd') === '1',
+    solver: pick(p.get('solver'), SOLVERS, DEFAULTS.solver),
+    colorMap: pick(p.get('color'), COLORS, DEFAULTS.colorMap),
+    wireframe: p.get('wire') === '1',
+  };
+}
+
+export function settingsToParams(s: SurfaceSettings): URLSearchParams {
+  const p = new URLSearchParams();
+  p.set('mesh', s.mesh);
+  p.set('ops', s.operators.join(','));
+  p.set('t', String(s.tOverH2));
+  if (s.normalize !== DEFAULTS.normalize) p.set('norm', s.normalize);
+  if (s.fixedLaplacian) p.set('fixed', '1');
+  if (s.fixBoundary) p.set('fixbd', '1');
+  if (s.solver !== DEFAULTS.solver) p.set('solver', s.solver);
+  if (s.colorMap !== DEFAULTS.colorMap) p.set('color', s.colorMap);
+  if (s.wireframe) p.set('wire', '1');
+  return p;
+}

@@ -1,0 +1,34 @@
+// Messages between the Surfaces lab and its flow workers (one worker per panel).
+
+export interface FlowOptions {
+  laplacian: 'cotan' | 'umbrella' | 'scale-umbrella';
+  fixedLaplacian: boolean;
+  normalize: 'none' | 'center' | 'volume' | 'area';
+  fixBoundary: boolean;
+  solver: 'auto' | 'direct' | 'cg';
+}
+
+/** One step's numbers (the kernels' JSON report plus the wall time of the step). */
+export interface FlowReport {
+  step: number;
+  volume: number;
+  area: number;
+  willmore: number;
+  solver?: string;
+  cg_iterations?: number;
+  symbolic_reused?: boolean;
+  seconds?: number;
+  h2?: number;
+}
+
+export type ToWorker =
+  | { type: 'init'; positions: Float64Array; faces: Uint32Array; options: FlowOptions }
+  | { type: 'run'; tOverH2: number; steps: number; colorMap: ColorField };
+
+export type ColorField = 'none' | 'mean-curvature' | 'displacement';
+
+export type FromWorker =
+  | { type: 'ready'; report: FlowReport; field?: Float32Array }
+  | { type: 'step'; report: FlowReport; positions: Float64Array; field?: Float32Array }
+  | { type: 'done'; steps: number }
+  | { type: 'error'; message: string; step: number };
