@@ -53,7 +53,7 @@ test('dragging rotates the view and the wheel zooms', async ({ page }) => {
   const frames = Number(await canvas.getAttribute('data-frames'));
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.down();
-  await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 40, { steps: 8 });
+  await page.mouse.move(box.x + box.width * 0.9, box.y + box.height * 0.6, { steps: 8 });
   await page.mouse.up();
   await expect.poll(async () => Number(await canvas.getAttribute('data-frames'))).toBeGreaterThan(frames);
   const rotated = await canvas.screenshot();
@@ -61,6 +61,7 @@ test('dragging rotates the view and the wheel zooms', async ({ page }) => {
 
   const coveredBefore = pixelStats(rotated).covered;
   const f2 = Number(await canvas.getAttribute('data-frames'));
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
   await page.mouse.wheel(0, 600); // zoom out
   await expect.poll(async () => Number(await canvas.getAttribute('data-frames'))).toBeGreaterThan(f2);
   expect(pixelStats(await canvas.screenshot()).covered).toBeLessThan(coveredBefore * 0.9);

@@ -21,6 +21,7 @@ export function parseHash(hash: string): Route {
 
 /** The hash for a route; parameters are omitted when empty. */
 export function formatHash(route: Route): string {
-  const qs = route.params.toString();
+  // Commas are legal in a fragment; keep lists such as ops=cotan,umbrella readable.
+  const qs = route.params.toString().replace(/%2C/gi, ',');
   return `#/${route.lab}${qs ? `?${qs}` : ''}`;
 }

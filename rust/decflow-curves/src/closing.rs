@@ -239,7 +239,7 @@ pub(crate) fn close_curvature_into(
         let mut alpha = 1.0;
         let mut improved = false;
         for _ in 0..20 {
-            work.trial.eval_rotated(&chain, phi, &mut work.trial_phi, mu, alpha, dual, gamma0);
+            work.trial.eval_rotated(chain, phi, &mut work.trial_phi, mu, alpha, dual, gamma0);
             let r2 = norm(work.trial.c);
             if r2 < res {
                 core::mem::swap(phi, &mut work.trial_phi);

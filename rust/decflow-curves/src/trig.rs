@@ -4,7 +4,9 @@
 //! then the fdlibm kernels `__sin`/`__cos` on [−π/4, π/4]), but reducing once for both. Accurate
 //! to about an ulp; |x| ≥ 2^20 (and non-finite x) go to the library functions.
 
-const INVPIO2: f64 = 6.36619772367581382433e-01;
+#![allow(clippy::excessive_precision)] // fdlibm constants, kept digit for digit
+
+const INVPIO2: f64 = core::f64::consts::FRAC_2_PI;
 const PIO2_1: f64 = 1.57079632673412561417e+00;
 const PIO2_1T: f64 = 6.07710050650619224932e-11;
 const S1: f64 = -1.66666666666666324348e-01;
@@ -42,7 +44,7 @@ fn k_cos(x: f64, y: f64) -> f64 {
 /// `(sin x, cos x)`.
 #[inline]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < 1048576.0) {
+    if x.is_nan() || x.abs() >= 1048576.0 {
         return x.sin_cos();
     }
     let f = (x * INVPIO2).round();

@@ -7,7 +7,7 @@
 //!   Laplacians in their symmetric SPD forms (flows-spec §3.3), the fixed-Laplacian variant
 //!   (Kazhdan et al. 2012), normalisation, boundaries, mean curvature and Willmore energy;
 //! * [`examples`] — generated surfaces for the Surfaces lab and the benchmarks;
-//! * [`bench`] — benchmark cases (untimed set-up, one timed step per `run`).
+//! * [`bench`](mod@bench) — benchmark cases (untimed set-up, one timed step per `run`).
 //!
 //! Conventions: `decflow-dec`'s `docs/conventions.md` (positive semidefinite Laplacians,
 //! barycentric ⋆0, outward CCW faces) and flows-spec §0.2. Nothing here reads a clock:

@@ -1,0 +1,105 @@
+// Implicit mean curvature flow in the Surfaces lab: panels side by side, numbers and pictures
+// change, a long run can be cancelled while the page stays responsive, shared meshes flow.
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
+import { pixelDiff } from './pixels';
+
+const SHARED = join(import.meta.dirname, '..', '..', '..', 'shared', 'meshes');
+const panel = (page: Page, i: number) => page.locator(`.flow-panel[data-panel="${i}"]`);
+const metric = async (page: Page, i: number, key: string) =>
+  Number(await panel(page, i).locator(`[data-metric="${key}"]`).getAttribute('data-value'));
+
+async function ready(page: Page, panels: number) {
+  await expect(page.locator('#surface-viewport')).toHaveAttribute('data-ready', 'true');
+  for (let i = 0; i < panels; i++) {
+    await expect(panel(page, i).locator('[data-metric="willmore"]')).toHaveAttribute('data-value', /\d/);
+    await expect.poll(async () => Number(await panel(page, i).locator('.viewport canvas').getAttribute('data-frames'))).toBeGreaterThan(0);
+  }
+}
+
+test('three operators side by side: each panel steps, its picture changes and W drops', async ({ page }) => {
+  await page.goto('./#/surfaces?mesh=noisy-sphere&ops=umbrella,scale-umbrella,cotan&t=1');
+  await ready(page, 3);
+  await expect(panel(page, 0).locator('select')).toHaveValue('umbrella');
+  await expect(panel(page, 2).locator('select')).toHaveValue('cotan');
+  const before = await Promise.all([0, 1, 2].map((i) => panel(page, i).locator('.viewport canvas').screenshot()));
+  const w0 = await Promise.all([0, 1, 2].map((i) => metric(page, i, 'willmore')));
+  const v0 = await metric(page, 2, 'volume');
+  for (let s = 1; s <= 3; s++) {
+    await page.click('#surface-step');
+    for (let i = 0; i < 3; i++) await expect(panel(page, i)).toHaveAttribute('data-steps', String(s));
+  }
+  for (let i = 0; i < 3; i++) {
+    expect(await metric(page, i, 'willmore')).toBeLessThan(w0[i] * 0.9);
+    expect(pixelDiff(before[i], await panel(page, i).locator('.viewport canvas').screenshot())).toBeGreaterThan(0.01);
+    await expect(panel(page, i)).toHaveAttribute('data-state', 'idle');
+  }
+  // Volume normalisation is on by default: the volume is restored after every step.
+  expect(Math.abs((await metric(page, 2, 'volume')) / v0 - 1)).toBeLessThan(1e-9);
+  // The cotan operator smooths the noisy sphere furthest towards W = 4π.
+  expect(await metric(page, 2, 'willmore')).toBeLessThan(await metric(page, 0, 'willmore'));
+});
+
+test('play runs continuously and pause stops; the state is in the URL', async ({ page }) => {
+  await page.goto('./#/surfaces?mesh=noisy-torus&ops=cotan,umbrella&t=0.5');
+  await ready(page, 2);
+  await page.click('#surface-play');
+  await expect.poll(async () => Number(await panel(page, 0).getAttribute('data-steps'))).toBeGreaterThan(3);
+  await page.click('#surface-play');
+  const n = Number(await panel(page, 0).getAttribute('data-steps'));
+  await page.waitForTimeout(500);
+  expect(Number(await panel(page, 0).getAttribute('data-steps'))).toBeLessThanOrEqual(n + 1);
+  await page.selectOption('#surface-normalize', 'area');
+  await expect(page).toHaveURL(/norm=area/);
+  await expect(page).toHaveURL(/ops=cotan,umbrella/);
+});
+
+test('a long 164k-vertex step can be cancelled and the main thread never blocks for 200 ms', async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.goto('./#/surfaces?mesh=noisy-sphere-164k&ops=cotan&t=100&solver=direct');
+  await ready(page, 1);
+  await page.evaluate(() => {
+    (window as unknown as { longTasks: number[] }).longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) (window as unknown as { longTasks: number[] }).longTasks.push(e.duration);
+    }).observe({ type: 'longtask', buffered: false });
+  });
+  // One full step first (the flow really runs at this size), then a second one that we cancel.
+  await page.click('#surface-step');
+  await expect(panel(page, 0)).toHaveAttribute('data-steps', '1', { timeout: 120_000 });
+  await page.click('#surface-play');
+  await expect(panel(page, 0)).toHaveClass(/busy/, { timeout: 30_000 });
+  const t0 = Date.now();
+  expect(await page.evaluate(() => 1 + 1)).toBe(2); // the page answers while the worker computes
+  expect(Date.now() - t0).toBeLessThan(1000);
+  await page.click('#surface-cancel');
+  await expect(panel(page, 0).locator('.panel-status')).toContainText('cancelled');
+  await expect(panel(page, 0)).not.toHaveClass(/busy/);
+  const steps = Number(await panel(page, 0).getAttribute('data-steps'));
+  expect(steps).toBeGreaterThanOrEqual(1);
+  const long = await page.evaluate(() => (window as unknown as { longTasks: number[] }).longTasks);
+  expect(long.filter((d) => d > 200)).toEqual([]);
+  // After cancelling, the flow continues from the kept state.
+  await page.click('#surface-step');
+  await expect(panel(page, 0)).toHaveAttribute('data-steps', String(steps + 1), { timeout: 120_000 });
+});
+
+test('a shared mesh with boundary flows without NaN (skips without ../shared)', async ({ page }) => {
+  const file = join(SHARED, 'woody.obj');
+  test.skip(!existsSync(file), '../shared/meshes not present');
+  await page.goto('./#/surfaces?mesh=noisy-sphere&ops=cotan,umbrella&t=1');
+  await ready(page, 2);
+  await page.locator('#lab-surfaces input[type=file]').setInputFiles({ name: 'woody.obj', mimeType: 'text/plain', buffer: readFileSync(file) });
+  await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh', 'woody.obj');
+  await expect(page.locator('#mesh-info [data-info="boundary_loops"]')).toHaveText('1');
+  await expect(panel(page, 0).locator('[data-metric="step"]')).toHaveAttribute('data-value', '0');
+  for (let s = 1; s <= 2; s++) {
+    await page.click('#surface-step');
+    for (let i = 0; i < 2; i++) await expect(panel(page, i)).toHaveAttribute('data-steps', String(s));
+  }
+  for (let i = 0; i < 2; i++) {
+    for (const k of ['area', 'willmore']) expect(Number.isFinite(await metric(page, i, k))).toBe(true);
+    await expect(panel(page, i)).toHaveAttribute('data-state', 'idle');
+  }
+});
