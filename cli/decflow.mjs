@@ -15,6 +15,7 @@ const COMMANDS = {
   curve: ['run a curve flow (positions, isometric, isometric-closed) on a closed polygon', './commands/curve.mjs'],
   info: ['topology and diagnostics of an OBJ mesh', './commands/info.mjs'],
   ops: ['DEC operators (d0, d1, hodge stars, cotan Laplacian) of an OBJ mesh', './commands/ops.mjs'],
+  mcf: ['implicit mean curvature flow of an OBJ mesh (cotan, umbrella, scale-dependent umbrella)', './commands/mcf.mjs'],
   complex: ['f-vector, Euler characteristic and Betti numbers of a simplicial complex', './commands/complex.mjs'],
 };
 
