@@ -26,12 +26,30 @@ const native = parse(await collect('cargo', ['run', '--quiet', '--release', '-p'
 log('wasm cases (node bench/wasm-runner.mjs)');
 const wasm = parse(await collect(process.execPath, [join(ROOT, 'bench', 'wasm-runner.mjs'), ...passthrough], { cwd: ROOT }));
 
+// Reference figures from ../shared/design/solvers.md (measured on this kind of machine, native,
+// one thread): CHOLMOD via scikit-sparse (analyse / factor / solve) plus libigl's cotmatrix +
+// massmatrix assembly, and the Jacobi-PCG prototype. A step with a reused symbolic analysis costs
+// assembly + factor + solve; a first step adds the analysis.
+const REFERENCES = {
+  'mcf cotan step 10k V t=100h² (direct, symbolic reused)': ['CHOLMOD+igl', 14 + 32 + 4],
+  'mcf cotan step 41k V t=100h² (direct, symbolic reused)': ['CHOLMOD+igl', 55 + 136 + 16],
+  'mcf cotan step 164k V t=100h² (direct, symbolic reused)': ['CHOLMOD+igl', 226 + 721 + 70],
+  'mcf cotan first step 10k V t=100h² (set-up + analyse + factor)': ['CHOLMOD+igl', 14 + 8 + 32 + 4],
+  'mcf cotan first step 41k V t=100h² (set-up + analyse + factor)': ['CHOLMOD+igl', 55 + 29 + 136 + 16],
+  'mcf cotan first step 164k V t=100h² (set-up + analyse + factor)': ['CHOLMOD+igl', 226 + 140 + 721 + 70],
+  'mcf cotan step 10k V t=h² (auto: pcg)': ['CHOLMOD+igl', 14 + 32 + 4],
+  'mcf cotan step 41k V t=h² (auto: pcg)': ['CHOLMOD+igl', 55 + 136 + 16],
+  'mcf cotan step 164k V t=h² (auto: pcg)': ['CHOLMOD+igl', 226 + 721 + 70],
+};
+
 const fmt = (ms) => (ms === undefined ? '—' : ms < 1 ? `${(ms * 1000).toFixed(1)} µs` : `${ms.toFixed(2)} ms`);
 const rows = native.map((n) => {
   const w = wasm.find((x) => x.name === n.name);
-  return [n.name, fmt(n.median_ms), fmt(w?.median_ms), w ? (w.median_ms / n.median_ms).toFixed(2) : '—', String(n.reps)];
+  const ref = REFERENCES[n.name];
+  return [n.name, fmt(n.median_ms), fmt(w?.median_ms), w ? (w.median_ms / n.median_ms).toFixed(2) : '—',
+    ref ? `${ref[0]} ${fmt(ref[1])}` : '', ref && w ? (w.median_ms / ref[1]).toFixed(2) : '', String(n.reps)];
 });
-const head = ['case', 'native median', 'wasm median', 'wasm/native', 'reps'];
+const head = ['case', 'native median', 'wasm median', 'wasm/native', 'reference (solvers.md)', 'wasm/ref', 'reps'];
 const widths = head.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (r) => '| ' + r.map((c, i) => c.padEnd(widths[i])).join(' | ') + ' |';
 console.log(`\nmachine: ${cpus()[0]?.model ?? 'unknown cpu'} × ${cpus().length}, ${(totalmem() / 2 ** 30).toFixed(0)} GiB, node ${process.version}`);

@@ -79,14 +79,14 @@ impl Geometry {
         self.max_fan = max_fan;
     }
 
-    /// True when these (finite) points certainly pass [`validate`]: no edge at or below the
-    /// coincidence tolerance (the exact test of `validate`, same lengths and total), and a fan
+    /// True when these (finite) points certainly pass [`validate`]: no edge within a factor 2 of
+    /// the coincidence tolerance (margin for `sqrt` vs `hypot` lengths), and a fan
     /// triangle too large for all points to lie within `COLLINEAR_REL_TOL × diam` of a line
     /// (such a strip holds no triangle with |cross| > 2 δ diam ≤ ½·1e-12·total²; we ask for 2×
     /// that). Three non-collinear points also rule out `ZeroLength` and `TooFewPoints`.
     fn surely_valid(&self) -> bool {
         self.total > 0.0
-            && self.min_l > COINCIDENT_REL_TOL * self.total
+            && self.min_l > 2.0 * COINCIDENT_REL_TOL * self.total
             && self.max_fan > COLLINEAR_REL_TOL * self.total * self.total
     }
 }

@@ -2,7 +2,7 @@
 //! time exactly the same code. Set-up is untimed; `run` is one timed iteration.
 
 use crate::curves::{presets, IsometricFlow, IsometricMode, Polygon, PositionFlow};
-use crate::dec;
+use crate::{dec, flows};
 use nalgebra::DVector;
 use nalgebra_sparse::{CooMatrix, CscMatrix};
 
@@ -28,6 +28,15 @@ pub static CASES: &[Case] = &[
     Case { name: "dec betti numbers (from faces) torus 100k F", setup: || Box::new(DecCase::new(DecOp::Betti)) },
     Case { name: "dec diagnostics torus 100k F", setup: || Box::new(DecCase::new(DecOp::Diagnose)) },
     Case { name: "dec obj parse torus 100k F", setup: || Box::new(DecCase::new(DecOp::ObjParse)) },
+    Case { name: "mcf cotan step 10k V t=h² (auto: pcg)", setup: || mcf(5, 1.0) },
+    Case { name: "mcf cotan step 41k V t=h² (auto: pcg)", setup: || mcf(6, 1.0) },
+    Case { name: "mcf cotan step 164k V t=h² (auto: pcg)", setup: || mcf(7, 1.0) },
+    Case { name: "mcf cotan step 10k V t=100h² (direct, symbolic reused)", setup: || mcf(5, 100.0) },
+    Case { name: "mcf cotan step 41k V t=100h² (direct, symbolic reused)", setup: || mcf(6, 100.0) },
+    Case { name: "mcf cotan step 164k V t=100h² (direct, symbolic reused)", setup: || mcf(7, 100.0) },
+    Case { name: "mcf cotan first step 10k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(5)) },
+    Case { name: "mcf cotan first step 41k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(6)) },
+    Case { name: "mcf cotan first step 164k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(7)) },
     Case { name: "curve positions step 1k", setup: || Box::new(CurveStep::positions(1_000)) },
     Case { name: "curve positions step 10k", setup: || Box::new(CurveStep::positions(10_000)) },
     Case { name: "curve positions step 100k", setup: || Box::new(CurveStep::positions(100_000)) },
@@ -38,6 +47,44 @@ pub static CASES: &[Case] = &[
     Case { name: "curve isometric-closed step 10k", setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::ConstrainedClosed)) },
     Case { name: "curve isometric-closed step 100k", setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::ConstrainedClosed)) },
 ];
+
+/// One implicit MCF step (cotan, volume normalisation) on the noisy benchmark sphere of `level`,
+/// after an untimed first step, so later steps reuse the symbolic factorisation.
+fn mcf(level: u32, t_over_h2: f64) -> Box<dyn Bench> {
+    struct Step(flows::bench::McfStepBench);
+    impl Bench for Step {
+        fn run(&mut self) -> f64 {
+            self.0.run()
+        }
+    }
+    Box::new(Step(flows::bench::McfStepBench::new(level, t_over_h2, flows::SolverChoice::Auto)))
+}
+
+/// The first step of a new flow: operator set-up, symbolic analysis, numeric factorisation, solve.
+struct McfFirst {
+    mesh: dec::TriangleMesh,
+    p: Vec<[f64; 3]>,
+    t: f64,
+}
+
+impl McfFirst {
+    fn new(level: u32) -> Self {
+        let (mesh, p) = flows::examples::benchmark_sphere(level);
+        let h2 = dec::geometry::edge_lengths(&mesh, &p).map(|l| l.iter().map(|x| x * x).sum::<f64>() / l.len() as f64).expect("h2");
+        McfFirst { mesh, p, t: 100.0 * h2 }
+    }
+}
+
+impl Bench for McfFirst {
+    fn run(&mut self) -> f64 {
+        let mut o = flows::McfOptions::with_laplacian(flows::Laplacian::Cotan);
+        o.normalization = flows::Normalization::Volume;
+        let mut flow = flows::ImplicitMcf::new(self.mesh.clone(), self.p.clone(), o).expect("flow");
+        let r = flow.step(self.t).expect("step");
+        assert!(r.analysed, "the first step must analyse");
+        r.volume
+    }
+}
 
 /// DEC core operations on a 250 × 200 torus of revolution (50k vertices, 100k faces).
 struct DecCase {

@@ -7,7 +7,7 @@ import './curves.css';
 import { curvesJson, curvesSvg, download } from './export';
 import { Panel } from './panel';
 import { FlowRunner } from './runner';
-import { FLOWS, type CurveSource, type Settings } from './settings';
+import { FLOWS, type CurveSource, type FlowName, type Settings } from './settings';
 import { SketchPad } from './sketch';
 import { curvePoints, shapeFromStroke } from './source';
 import { createStore, type LabState } from './state';
@@ -15,6 +15,31 @@ import { readParams, writeParams } from './url';
 
 export interface CurvesLab {
   show(): void;
+  /** Apply lab parameters (the URL vocabulary: preset / pts, n, tau, pf, spf, play). */
+  apply(params: URLSearchParams): void;
+  readonly playing: boolean;
+  setPlaying(on: boolean): void;
+  dispose(): void;
+}
+
+/** Embedding options; without them the lab is the app's (reads and writes location.hash). */
+export interface CurvesLabOptions {
+  /** Never read or write location.hash; start from `params`. */
+  embedded?: boolean;
+  /** The starting state, in the URL vocabulary (see ./url). */
+  params?: URLSearchParams;
+  /** Show the toolbar and the drawing panel (default true). */
+  controls?: boolean;
+  /** Show the metric plots (default true). */
+  plots?: boolean;
+  /** Which flow panels to show, in order (default all three). */
+  flows?: readonly FlowName[];
+  /** Restart from the initial curve after this many steps, or 'converged' when every flow settled. */
+  loop?: number | 'converged';
+  /** Extra buttons for the toolbar (the app's Embed button). */
+  toolbar?: (state: () => { params: URLSearchParams; playing: boolean }) => HTMLElement[];
+  /** Called after every state change with the state in the URL vocabulary. */
+  onState?: (params: URLSearchParams, playing: boolean) => void;
 }
 
 const PLOT_INTERVAL_MS = 120;
@@ -28,8 +53,15 @@ function sameCurve(a: Pick<LabState, 'source' | 'settings'>, b: Pick<LabState, '
   return writeParams(a.source, a.settings).toString() === writeParams(b.source, b.settings).toString();
 }
 
-export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab {
+/** Relative energy change per frame below which a flow counts as settled (loop 'converged'). */
+const SETTLED = 1e-7;
+/** A 'converged' loop restarts after this many steps at the latest. */
+const LOOP_MAX_STEPS = 20_000;
+
+export function createCurvesLab(root: HTMLElement, kernels: Kernels, opts: CurvesLabOptions = {}): CurvesLab {
   root.classList.add('curves-lab');
+  root.classList.toggle('no-controls', opts.controls === false);
+  root.classList.toggle('no-plots', opts.plots === false);
   const title = document.createElement('h2');
   title.textContent = 'Curves';
   const hint = document.createElement('p');
@@ -86,13 +118,16 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
       store.set({ message: errorText(e) });
     }
   });
-  const panels = FLOWS.map((f) => new Panel(grid, f));
+  const panels = (opts.flows ?? FLOWS).map((f) => new Panel(grid, f));
+  grid.style.setProperty('--curve-cells', String(panels.length + (opts.controls === false ? 0 : 1)));
+  if (opts.toolbar) controls.root.append(...opts.toolbar(() => ({ params: currentParams(), playing: store.get().playing })));
 
   let initial: Float64Array = new Float64Array();
   let raf = 0;
   let lastPlot = 0;
   let fps = { frames: 0, since: 0 };
   let ready = false;
+  let disposed = false;
   let urlTimer: ReturnType<typeof setTimeout> | undefined;
 
   /** All three panels restart from `points`. */
@@ -120,13 +155,33 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
 
   function advance(count: number, plots: boolean): void {
     const s = store.get().settings;
+    const before = panels.map((p) => p.runner!.report.energy);
     for (const p of panels) p.runner!.advance(count, p.flow === 'positions' ? s.posFrac : s.isoTau);
-    for (const p of panels) p.render(plots);
+    if (opts.loop !== undefined && shouldRestart(before)) start(initial);
+    for (const p of panels) p.render(plots || opts.loop !== undefined);
+  }
+
+  function shouldRestart(before: number[]): boolean {
+    if (panels.every((p) => p.runner!.error !== undefined)) return true;
+    const step = Math.max(...panels.map((p) => p.runner!.report.step));
+    if (typeof opts.loop === 'number') return step >= opts.loop;
+    if (step >= LOOP_MAX_STEPS) return true;
+    return panels.every((p, i) => {
+      const r = p.runner!;
+      return r.error !== undefined || Math.abs(r.report.energy - before[i]) <= SETTLED * Math.abs(before[i]);
+    });
+  }
+
+  function currentParams(): URLSearchParams {
+    const s = store.get();
+    const p = writeParams(s.source, s.settings);
+    if (s.playing) p.set('play', '1');
+    return p;
   }
 
   function tick(now: number): void {
     raf = 0;
-    if (!store.get().playing || root.hidden) return;
+    if (!store.get().playing || root.hidden || disposed) return;
     const plots = now - lastPlot >= PLOT_INTERVAL_MS;
     if (plots) lastPlot = now;
     advance(store.get().settings.stepsPerFrame, plots);
@@ -137,7 +192,7 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
       controls.fps.textContent = rate > 0 ? `${rate.toFixed(0)} fps` : '';
       fps = { frames: 0, since: now };
     }
-    if (panels.every((p) => p.runner!.error !== undefined)) {
+    if (opts.loop === undefined && panels.every((p) => p.runner!.error !== undefined)) {
       store.set({ playing: false });
       for (const p of panels) p.render(true);
       return;
@@ -147,10 +202,10 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
 
   function writeUrl(): void {
     urlTimer = undefined;
+    if (opts.embedded) return;
     const route = parseHash(location.hash);
     if (route.lab !== 'curves') return;
-    const s = store.get();
-    const hash = formatHash({ lab: 'curves', params: writeParams(s.source, s.settings) });
+    const hash = formatHash({ lab: 'curves', params: currentParams() });
     if (location.hash !== hash) history.replaceState(history.state, '', hash);
   }
 
@@ -169,9 +224,10 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
     message.hidden = s.message === undefined;
     message.textContent = s.message ?? '';
     root.dataset.playing = String(s.playing);
-    if (ready && (s.source !== prev.source || s.settings !== prev.settings)) {
+    if (ready && (s.source !== prev.source || s.settings !== prev.settings || s.playing !== prev.playing)) {
       clearTimeout(urlTimer);
       urlTimer = setTimeout(writeUrl, URL_DEBOUNCE_MS);
+      opts.onState?.(currentParams(), s.playing);
     }
     if (s.playing && !prev.playing) {
       fps = { frames: 0, since: 0 };
@@ -179,24 +235,47 @@ export function createCurvesLab(root: HTMLElement, kernels: Kernels): CurvesLab 
     }
   });
 
-  // The first curve: from the link when it is a curves link, else the defaults.
-  const first = parseHash(location.hash);
-  const fromLink = readParams(first.lab === 'curves' ? first.params : new URLSearchParams());
+  // The first curve: from the options or the link when it is a curves link, else the defaults.
+  const first = parseHash(opts.embedded ? '' : location.hash);
+  const firstParams = opts.params ?? (first.lab === 'curves' && !opts.embedded ? first.params : new URLSearchParams());
+  const fromLink = readParams(firstParams);
   if (!load(fromLink.source, fromLink.settings)) load({ kind: 'preset', name: 'star' }, fromLink.settings);
   if (fromLink.problems.length > 0) store.set({ message: fromLink.problems.join('; ') });
   ready = true;
+  if (firstParams.get('play') === '1') store.set({ playing: true });
+
+  function apply(params: URLSearchParams): void {
+    const s = store.get();
+    const u = readParams(params);
+    if (!sameCurve(u, s)) load(u.source, u.settings);
+    if (u.problems.length > 0) store.set({ message: u.problems.join('; ') });
+    if (params.has('play')) store.set({ playing: params.get('play') === '1' });
+  }
 
   return {
     show() {
       const params = parseHash(location.hash).params;
-      const s = store.get();
-      if ([...params.keys()].length > 0) {
-        const u = readParams(params);
-        if (!sameCurve(u, s)) load(u.source, u.settings);
-        if (u.problems.length > 0) store.set({ message: u.problems.join('; ') });
-      }
+      if (!opts.embedded && [...params.keys()].length > 0) apply(params);
       for (const p of panels) p.render(true);
       if (store.get().playing && raf === 0) raf = requestAnimationFrame(tick);
+    },
+    apply(params) {
+      apply(params);
+      for (const p of panels) p.render(true);
+    },
+    get playing() {
+      return store.get().playing;
+    },
+    setPlaying(on) {
+      if (on !== store.get().playing) store.set({ playing: on });
+    },
+    dispose() {
+      disposed = true;
+      store.set({ playing: false });
+      cancelAnimationFrame(raf);
+      clearTimeout(urlTimer);
+      for (const p of panels) p.runner?.free();
+      root.replaceChildren();
     },
   };
 }

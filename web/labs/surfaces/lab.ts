@@ -23,6 +23,26 @@ export interface GpuReport {
 export interface SurfacesLab {
   show(): void;
   gpu: Promise<GpuReport>;
+  readonly playing: boolean;
+  setPlaying(on: boolean): void;
+  dispose(): void;
+}
+
+/** Embedding options; without them the lab is the app's (reads and writes location.hash). */
+export interface SurfacesLabOptions {
+  /** Never read or write location.hash; start from `params` (the URL vocabulary of ./settings, plus play=1). */
+  embedded?: boolean;
+  params?: URLSearchParams;
+  /** Show the toolbars and the info panel (default true). */
+  controls?: boolean;
+  /** Show the plots (default true). */
+  plots?: boolean;
+  /** Start from this OBJ file instead of an example. */
+  obj?: { name: string; bytes: Uint8Array };
+  /** Extra buttons for the flow toolbar (the app's Embed button). */
+  toolbar?: (state: () => { params: URLSearchParams; playing: boolean }) => HTMLElement[];
+  /** Called after every state change with the state in the URL vocabulary. */
+  onState?: (params: URLSearchParams, playing: boolean) => void;
 }
 
 /** The lab's state, in one place. */
@@ -66,9 +86,12 @@ function labeled(text: string, control: HTMLElement): HTMLLabelElement {
   return l;
 }
 
-export function createSurfacesLab(root: HTMLElement, kernels: Kernels): SurfacesLab {
+export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: SurfacesLabOptions = {}): SurfacesLab {
+  const initialParams = opts.params ?? (opts.embedded ? new URLSearchParams() : parseHash(location.hash).params);
+  root.classList.toggle('no-controls', opts.controls === false);
+  root.classList.toggle('no-plots', opts.plots === false);
   const state: SurfaceState = {
-    settings: settingsFromParams(parseHash(location.hash).params),
+    settings: settingsFromParams(initialParams),
     name: '',
     highlight: null,
     playing: false,
@@ -120,11 +143,19 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels): Surfaces
     fixBoundary: s.fixBoundary,
     solver: s.solver,
   });
+  const currentParams = () => {
+    const p = settingsToParams(s);
+    if (state.playing) p.set('play', '1');
+    return p;
+  };
+  if (opts.toolbar) controls.append(...opts.toolbar(() => ({ params: currentParams(), playing: state.playing })));
   const saveUrl = () => {
     s.operators = panels.map((p) => p.operator);
+    opts.onState?.(currentParams(), state.playing);
+    if (opts.embedded) return;
     const route = parseHash(location.hash);
     if (route.lab !== 'surfaces') return;
-    history.replaceState(null, '', formatHash({ lab: 'surfaces', params: settingsToParams(s) }));
+    history.replaceState(null, '', formatHash({ lab: 'surfaces', params: currentParams() }));
   };
   const report = (text: string, isError = false) => {
     message.textContent = text;
@@ -248,9 +279,11 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels): Surfaces
   // Stepping: all panels in lockstep.
   const stepAll = () => Promise.all(panels.map((p) => p.run(s.tOverH2, 1, s.colorMap)));
   function stop() {
+    const was = state.playing;
     state.playing = false;
     play.textContent = 'Play';
     root.classList.remove('playing');
+    if (was) saveUrl();
   }
   const loop = async () => {
     while (state.playing) {
@@ -259,13 +292,15 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels): Surfaces
       await new Promise((r) => requestAnimationFrame(r));
     }
   };
-  play.addEventListener('click', () => {
-    if (state.playing) return stop();
+  const start = () => {
+    if (state.playing) return;
     state.playing = true;
     play.textContent = 'Pause';
     root.classList.add('playing');
+    saveUrl();
     void loop();
-  });
+  };
+  play.addEventListener('click', () => (state.playing ? stop() : start()));
   step.addEventListener('click', () => {
     stop();
     void stepAll();
@@ -315,7 +350,9 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels): Surfaces
     await makePanels(s.operators.length);
     const id = EXAMPLES[s.mesh] ? s.mesh : 'noisy-sphere';
     select.value = id;
-    showExample(id);
+    if (opts.obj) loadObj(opts.obj.name, opts.obj.bytes);
+    else showExample(id);
+    if (initialParams.get('play') === '1') start();
     const v = panels[0]?.viewport?.viewer;
     return v ? { backend: v.backend, reason: v.reason, adapter: v.adapter } : { error: gpuError ?? 'no viewport' };
   })();
@@ -325,5 +362,18 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels): Surfaces
       panels.forEach((p) => p.viewport?.redraw());
     },
     gpu,
+    get playing() {
+      return state.playing;
+    },
+    setPlaying(on) {
+      if (on) start();
+      else stop();
+    },
+    dispose() {
+      stop();
+      panels.forEach((p) => p.dispose());
+      panels = [];
+      root.replaceChildren();
+    },
   };
 }

@@ -1,0 +1,139 @@
+//! Smallest eigenvector of the generalised problem E λ = γ M_V λ by shifted inverse power
+//! iteration (flows-spec §4.2 "Inverse power iteration").
+//!
+//! * K = E + σ M_V is factored **once** (sparse Cholesky, [`decflow_flows::CholeskySolver`];
+//!   the symbolic analysis is kept across steps because the pattern is fixed). The shift
+//!   is σ = ε·mean(diag E)/mean(A_i), so that the shift's diagonal σA_i averages
+//!   ε·mean(diag E) (flows-spec §4.2: "factor E + ε·mean(diag E)·M_V", made relative to
+//!   the mass scale so it does not depend on the size of the mesh). E is exactly singular
+//!   for ρ = 0 (kernel: constant quaternions), hence the shift.
+//! * Start λ_i = (1, 0, 0, 0) (keeps the rotation gauge near the identity), then repeat
+//!   `K λ' = M λ`, `λ ← λ'/√(λ'ᵀMλ')`.
+//! * Rayleigh quotient γ = λᵀEλ (λᵀMλ = 1) and relative residual
+//!   ‖Eλ − γMλ‖/‖Mλ‖ (flows-spec §4.2), reported **in unit-sphere units**: multiplied by
+//!   A_total/(4π), i.e. the value the spec's formula gives on the surface rescaled to area
+//!   4π. E is scale-invariant and M scales with area, so this makes the number
+//!   independent of the size of the input (on the unit sphere it is the spec's number).
+//!
+//! Iterations stop after at least `min_iterations` once the residual is ≤ `tolerance`, or
+//! after `max_iterations`.
+
+use crate::pattern::csc_mul;
+use decflow_flows::{CholeskySolver, SolveError};
+use nalgebra_sparse::CscMatrix;
+
+/// Settings of the inverse iteration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EigenOptions {
+    /// Relative shift ε (module docs). Default 1e-10.
+    pub shift_epsilon: f64,
+    /// Iterations always done. Default 3 (flows-spec §4.2: 3 iterations reach ~3e-12).
+    pub min_iterations: usize,
+    /// Iteration cap. Default 8.
+    pub max_iterations: usize,
+    /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-11.
+    pub tolerance: f64,
+}
+
+impl Default for EigenOptions {
+    fn default() -> Self {
+        EigenOptions { shift_epsilon: 1e-10, min_iterations: 3, max_iterations: 8, tolerance: 1e-11 }
+    }
+}
+
+/// What the inverse iteration returned.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EigenResult {
+    /// λ as 4|V| reals (w, x, y, z per vertex), normalised λᵀ M_V λ = 1.
+    pub lambda: Vec<f64>,
+    /// Rayleigh quotient γ = λᵀEλ / λᵀMλ (in the mesh's own units).
+    pub eigenvalue: f64,
+    /// Relative residual ‖Eλ − γMλ‖/‖Mλ‖ in unit-sphere units (module docs).
+    pub residual: f64,
+    /// Iterations done.
+    pub iterations: usize,
+}
+
+/// Adds σ·A_i to the four diagonal entries of vertex i of the block matrix `k`
+/// (`diag_pos[i]` = value positions of its 4 diagonal entries).
+pub(crate) fn add_mass_shift(k: &mut CscMatrix<f64>, diag_pos: &[[usize; 4]], mass: &[f64], sigma: f64) {
+    let v = k.values_mut();
+    for (d, &a) in diag_pos.iter().zip(mass) {
+        for &p in d {
+            v[p] += sigma * a;
+        }
+    }
+}
+
+/// Shifted inverse iteration on a **factored** `solver` holding K = E + σM (module docs).
+/// `k` is that same matrix (used for the residual, Eλ = Kλ − σMλ). `mass` = A_i per vertex;
+/// `residual_scale` = A_total/(4π).
+///
+/// Errors: those of [`CholeskySolver::solve_in_place`].
+pub fn inverse_iteration(
+    k: &CscMatrix<f64>,
+    sigma: f64,
+    mass: &[f64],
+    solver: &mut CholeskySolver,
+    options: &EigenOptions,
+    residual_scale: f64,
+) -> Result<EigenResult, SolveError> {
+    let n = mass.len();
+    let m4 = |x: &[f64], out: &mut [f64]| {
+        for i in 0..n {
+            for c in 0..4 {
+                out[4 * i + c] = mass[i] * x[4 * i + c];
+            }
+        }
+    };
+    let mnorm = |x: &[f64]| -> f64 {
+        let mut s = 0.0;
+        for i in 0..n {
+            let q = &x[4 * i..4 * i + 4];
+            s += mass[i] * (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        }
+        s.sqrt()
+    };
+    // flows-spec §4.2: start from λ_i = (1, 0, 0, 0)
+    let mut x = vec![0.0; 4 * n];
+    for i in 0..n {
+        x[4 * i] = 1.0;
+    }
+    let s = mnorm(&x);
+    x.iter_mut().for_each(|v| *v /= s);
+    let mut y = vec![0.0; 4 * n];
+    let mut kx = vec![0.0; 4 * n];
+    let mut mx = vec![0.0; 4 * n];
+    let (mut gamma, mut residual, mut it) = (0.0, f64::INFINITY, 0);
+    let max_it = options.max_iterations.max(options.min_iterations).max(1);
+    while it < max_it {
+        // flows-spec §4.2: solve (E + σM) λ' = M λ, normalise λ ← λ'/√(λ'ᵀMλ')
+        m4(&x, &mut y);
+        solver.solve_in_place(&mut y, 1)?;
+        let s = mnorm(&y);
+        if !(s > 0.0 && s.is_finite()) {
+            return Err(SolveError::NonFinite { what: "right-hand side", index: 0 });
+        }
+        for (xi, yi) in x.iter_mut().zip(&y) {
+            *xi = yi / s;
+        }
+        it += 1;
+        // Rayleigh quotient and residual: Eλ − γMλ = Kλ − (σ + γ)Mλ
+        csc_mul(k, &x, &mut kx);
+        m4(&x, &mut mx);
+        let xkx: f64 = x.iter().zip(&kx).map(|(a, b)| a * b).sum();
+        gamma = xkx - sigma; // λᵀMλ = 1
+        let mut r2 = 0.0;
+        let mut m2 = 0.0;
+        for p in 0..4 * n {
+            let r = kx[p] - (sigma + gamma) * mx[p];
+            r2 += r * r;
+            m2 += mx[p] * mx[p];
+        }
+        residual = (r2.sqrt() / m2.sqrt()) * residual_scale;
+        if it >= options.min_iterations && residual <= options.tolerance {
+            break;
+        }
+    }
+    Ok(EigenResult { lambda: x, eigenvalue: gamma, residual, iterations: it })
+}

@@ -1,0 +1,1 @@
+//! Conformal curvature flow (in progress).

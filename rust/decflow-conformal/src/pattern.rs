@@ -1,0 +1,144 @@
+//! Fixed sparsity patterns: the |V|×|V| vertex adjacency (cotan Poisson system, flows-spec
+//! §4.2 "Poisson problem") and its 4×4-block expansion, the 4|V|×4|V| pattern of
+//! E(ρ) = (D − R)ᵀM_F(D − R) (flows-spec §4.2: "the sparsity of the vertex adjacency in
+//! 4×4 blocks").
+//!
+//! Both are full symmetric CSC patterns (both triangles, sorted rows, every diagonal
+//! stored), as [`decflow_flows::CholeskySolver`] expects. The patterns depend on the
+//! connectivity only, so the symbolic Cholesky analysis is computed once per mesh and
+//! reused at every step; assembly overwrites values in place through precomputed slots.
+//!
+//! Block layout: column 4b + c (c = 0..3) of the block matrix lists, for each neighbour u
+//! of b in increasing order (b itself included), the four rows 4u..4u+3. Hence entry
+//! (4a + r, 4b + c) lives at `16·ptr[b] + c·4·deg(b) + 4·k + r`, where k is the rank of a
+//! in b's sorted neighbour list and deg(b) its length.
+
+use decflow_dec::TriangleMesh;
+use nalgebra_sparse::CscMatrix;
+
+/// Vertex adjacency pattern (scalar) plus slots for edges, diagonals and face corner pairs.
+#[derive(Clone, Debug)]
+pub struct VertexPattern {
+    /// CSC column pointers (|V| + 1).
+    pub col_ptr: Vec<usize>,
+    /// CSC row indices (sorted per column).
+    pub row_idx: Vec<usize>,
+    /// `diag[v]` = position of (v, v).
+    pub diag: Vec<usize>,
+    /// `edge[e] = [pos of (tail, head) = row tail in column head, pos of (head, tail)]`
+    /// for `mesh.edges()[e] = [tail, head]`.
+    pub edge: Vec<[usize; 2]>,
+    /// `face[f][3·ra + cb]` = position of (row = corner ra, column = corner cb) of face f.
+    pub face: Vec<[usize; 9]>,
+}
+
+impl VertexPattern {
+    /// The pattern of `mesh` (self-loop edges, i.e. faces with a repeated vertex, must have
+    /// been rejected by the caller; they get the diagonal slot).
+    pub fn new(mesh: &TriangleMesh) -> Self {
+        let n = mesh.n_vertices();
+        let mut col_ptr = Vec::with_capacity(n + 1);
+        col_ptr.push(0usize);
+        let mut row_idx = Vec::with_capacity(n + 2 * mesh.n_edges());
+        let mut diag = vec![0usize; n];
+        let mut col: Vec<usize> = Vec::new();
+        for v in 0..n {
+            col.clear();
+            col.push(v);
+            for &e in mesh.vertex_edges(v) {
+                let [a, b] = mesh.edges()[e as usize];
+                col.push(if a as usize == v { b as usize } else { a as usize });
+            }
+            col.sort_unstable();
+            col.dedup();
+            let start = row_idx.len();
+            diag[v] = start + col.binary_search(&v).expect("diagonal is in its column");
+            row_idx.extend_from_slice(&col);
+            col_ptr.push(row_idx.len());
+        }
+        let find = |row: usize, c: usize| -> usize {
+            let s = col_ptr[c];
+            s + row_idx[s..col_ptr[c + 1]].binary_search(&row).expect("adjacent pair is in the pattern")
+        };
+        let edge = mesh
+            .edges()
+            .iter()
+            .map(|&[a, b]| [find(a as usize, b as usize), find(b as usize, a as usize)])
+            .collect();
+        let face = mesh
+            .faces()
+            .iter()
+            .map(|f| {
+                let mut s = [0usize; 9];
+                for ra in 0..3 {
+                    for cb in 0..3 {
+                        s[3 * ra + cb] = find(f[ra] as usize, f[cb] as usize);
+                    }
+                }
+                s
+            })
+            .collect();
+        VertexPattern { col_ptr, row_idx, diag, edge, face }
+    }
+
+    /// Number of vertices.
+    pub fn n(&self) -> usize {
+        self.col_ptr.len() - 1
+    }
+
+    /// Stored entries of the scalar pattern.
+    pub fn nnz(&self) -> usize {
+        self.row_idx.len()
+    }
+
+    /// Column (vertex) that holds scalar position `pos` is needed by the block layout; this
+    /// returns, for scalar position `pos` in column `b`, the block-value offset of the 4×4
+    /// block and the stride between its columns (module docs).
+    #[inline]
+    pub fn block_offset(&self, pos: usize, b: usize) -> (usize, usize) {
+        let start = self.col_ptr[b];
+        let deg = self.col_ptr[b + 1] - start;
+        (16 * start + 4 * (pos - start), 4 * deg)
+    }
+
+    /// The scalar |V|×|V| matrix with these `values` (len = nnz).
+    pub fn scalar_matrix(&self, values: Vec<f64>) -> CscMatrix<f64> {
+        let n = self.n();
+        CscMatrix::try_from_csc_data(n, n, self.col_ptr.clone(), self.row_idx.clone(), values)
+            .expect("valid CSC pattern")
+    }
+
+    /// The 4|V|×4|V| block matrix (module docs) with all values zero.
+    pub fn block_matrix(&self) -> CscMatrix<f64> {
+        let n = self.n();
+        let mut cp = Vec::with_capacity(4 * n + 1);
+        let mut ri = Vec::with_capacity(16 * self.nnz());
+        cp.push(0usize);
+        for b in 0..n {
+            let rows = &self.row_idx[self.col_ptr[b]..self.col_ptr[b + 1]];
+            for _c in 0..4 {
+                for &u in rows {
+                    ri.extend_from_slice(&[4 * u, 4 * u + 1, 4 * u + 2, 4 * u + 3]);
+                }
+                cp.push(ri.len());
+            }
+        }
+        let nnz = ri.len();
+        CscMatrix::try_from_csc_data(4 * n, 4 * n, cp, ri, vec![0.0; nnz]).expect("valid block CSC pattern")
+    }
+}
+
+/// y = A x for a CSC matrix with a full (both triangles) pattern.
+pub fn csc_mul(a: &CscMatrix<f64>, x: &[f64], y: &mut [f64]) {
+    y.iter_mut().for_each(|v| *v = 0.0);
+    let (cp, ri, va) = (a.col_offsets(), a.row_indices(), a.values());
+    for j in 0..a.ncols() {
+        let xj = x[j];
+        if xj == 0.0 {
+            continue;
+        }
+        for p in cp[j]..cp[j + 1] {
+            y[ri[p]] += va[p] * xj;
+        }
+    }
+}

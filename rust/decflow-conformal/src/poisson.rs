@@ -1,0 +1,146 @@
+//! Poisson reconstruction of the new positions (flows-spec §4.2 "Poisson problem").
+//!
+//! Minimise Σ_edges w_ij |f̃_j − f̃_i − ẽ_ij|² with the cotangent weights of the
+//! **current (pre-transform)** mesh, w_ij = (cot α_ij + cot β_ij)/2 (flows-spec §0.2).
+//! Normal equations: (−C) f̃ = b, −C = L the PSD cotan Laplacian, b_i = Σ_j w_ij ẽ_{j→i}
+//! (the discrete divergence of ẽ). b sums to zero exactly (ẽ_ji = −ẽ_ij), so the system
+//! is consistent; it is made SPD by **pinning** one vertex (its row and column replaced
+//! by the identity, f̃_pin = 0; the result is translated afterwards anyway). One sparse
+//! Cholesky ([`decflow_flows::CholeskySolver`], symbolic analysis reused across steps),
+//! three right-hand sides (x, y, z).
+//!
+//! Cotangents: cot at a corner = (u·v)/|u×v| with one shared floor per face,
+//! |u×v| ≥ 10⁻⁸·max |u||v| (the clamp of conventions §7, one floor per face so that each
+//! face's stiffness stays PSD).
+
+use crate::dirac::{cross, dot, norm, sub};
+use crate::pattern::VertexPattern;
+use decflow_dec::TriangleMesh;
+use decflow_flows::{CholeskySolver, SolveError};
+use nalgebra_sparse::CscMatrix;
+
+/// Cotan edge weights w_e = Σ (cot of the opposite corners)/2 per mesh edge
+/// (flows-spec §0.2), with the per-face clamp of the module docs.
+pub fn cotan_weights(mesh: &TriangleMesh, p: &[[f64; 3]], w: &mut Vec<f64>) {
+    w.clear();
+    w.resize(mesh.n_edges(), 0.0);
+    for (f, fe) in mesh.faces().iter().zip(mesh.face_edges()) {
+        let [a, b, c] = [p[f[0] as usize], p[f[1] as usize], p[f[2] as usize]];
+        let (ab, ac, bc) = (sub(b, a), sub(c, a), sub(c, b));
+        let twice_area = norm(cross(ab, ac));
+        let (la, lb, lc) = (norm(bc), norm(ac), norm(ab));
+        if !(twice_area > 0.0) || la == 0.0 || lb == 0.0 || lc == 0.0 {
+            continue;
+        }
+        let d = twice_area.max(1e-8 * (lb * lc).max(la * lc).max(la * lb));
+        let cots = [dot(ab, ac) / d, -dot(bc, ab) / d, dot(ac, bc) / d];
+        // halfedge n (corner n → n+1) is opposite corner n+2
+        for n in 0..3 {
+            let v = 0.5 * cots[(n + 2) % 3];
+            if v.is_finite() {
+                w[fe[n].0 as usize] += v;
+            }
+        }
+    }
+}
+
+/// The pinned cotan Poisson solver (module docs). Holds the matrix and its factorisation.
+pub struct PoissonSolver {
+    matrix: CscMatrix<f64>,
+    solver: CholeskySolver,
+    weights: Vec<f64>,
+    rhs: Vec<f64>,
+    pinned: usize,
+    free: Vec<bool>,
+}
+
+impl PoissonSolver {
+    /// A solver for `pattern`; `pinned` is the vertex held at 0; vertices with
+    /// `referenced[i] == false` (in no face) get identity rows.
+    pub fn new(pattern: &VertexPattern, pinned: usize, referenced: &[bool]) -> Self {
+        let matrix = pattern.scalar_matrix(vec![0.0; pattern.nnz()]);
+        let free = referenced.iter().enumerate().map(|(i, &r)| r && i != pinned).collect();
+        PoissonSolver { matrix, solver: CholeskySolver::new(), weights: Vec::new(), rhs: Vec::new(), pinned, free }
+    }
+
+    /// The solver (for its statistics: analyses, factorisations).
+    pub fn cholesky(&self) -> &CholeskySolver {
+        &self.solver
+    }
+
+    /// Solves for f̃ (module docs) with the cotan weights of `p` and the transformed
+    /// edges `et` (one per mesh edge, tail → head); writes `out`. Returns the mean
+    /// relative misfit mean |f̃_j − f̃_i − ẽ_ij| / |ẽ_ij|.
+    ///
+    /// Errors: those of [`CholeskySolver::factor`] / [`CholeskySolver::solve_in_place`].
+    pub fn solve(
+        &mut self,
+        mesh: &TriangleMesh,
+        pattern: &VertexPattern,
+        p: &[[f64; 3]],
+        et: &[[f64; 3]],
+        out: &mut Vec<[f64; 3]>,
+    ) -> Result<f64, SolveError> {
+        let n = mesh.n_vertices();
+        cotan_weights(mesh, p, &mut self.weights);
+        let free = &self.free;
+        let vals = self.matrix.values_mut();
+        vals.iter_mut().for_each(|v| *v = 0.0);
+        // L = −C: L_ii = Σ_j w_ij, L_ij = −w_ij (flows-spec §0.2), pinned rows/cols removed
+        for (e, &[a, b]) in mesh.edges().iter().enumerate() {
+            let (a, b) = (a as usize, b as usize);
+            let w = self.weights[e];
+            let [s_ab, s_ba] = pattern.edge[e];
+            if free[a] {
+                vals[pattern.diag[a]] += w;
+            }
+            if free[b] {
+                vals[pattern.diag[b]] += w;
+            }
+            if free[a] && free[b] {
+                vals[s_ab] -= w;
+                vals[s_ba] -= w;
+            }
+        }
+        for i in 0..n {
+            if !free[i] {
+                vals[pattern.diag[i]] = 1.0;
+            }
+        }
+        // b_i = Σ_j w_ij ẽ_{j→i} (flows-spec §4.2), column-major x | y | z
+        self.rhs.clear();
+        self.rhs.resize(3 * n, 0.0);
+        for (e, &[a, b]) in mesh.edges().iter().enumerate() {
+            let (a, b) = (a as usize, b as usize);
+            let w = self.weights[e];
+            for c in 0..3 {
+                let t = w * et[e][c];
+                self.rhs[c * n + a] -= t; // ẽ_{b→a} = −ẽ_{a→b}
+                self.rhs[c * n + b] += t;
+            }
+        }
+        for i in 0..n {
+            if !free[i] {
+                for c in 0..3 {
+                    self.rhs[c * n + i] = 0.0;
+                }
+            }
+        }
+        self.solver.factor(&self.matrix)?;
+        self.solver.solve_in_place(&mut self.rhs, 3)?;
+        out.clear();
+        out.extend((0..n).map(|i| [self.rhs[i], self.rhs[n + i], self.rhs[2 * n + i]]));
+        let _ = self.pinned;
+        // misfit of the least-squares fit
+        let (mut s, mut k) = (0.0, 0usize);
+        for (e, &[a, b]) in mesh.edges().iter().enumerate() {
+            let l = norm(et[e]);
+            if l > 0.0 {
+                let d = sub(sub(out[b as usize], out[a as usize]), et[e]);
+                s += norm(d) / l;
+                k += 1;
+            }
+        }
+        Ok(if k > 0 { s / k as f64 } else { 0.0 })
+    }
+}

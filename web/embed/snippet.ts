@@ -1,0 +1,57 @@
+// The HTML snippet for the current lab state: the module's script tag and one element whose
+// attributes reproduce the view (inverse of ./attrs). Pure.
+import { FLOWS } from '../labs/curves/settings';
+
+export interface SnippetOptions {
+  /** Absolute (or page-relative) URL of decflow.js. */
+  moduleUrl: string;
+  /** Include the `controls` / `plots` attributes (the app view shows both). */
+  controls?: boolean;
+  plots?: boolean;
+}
+
+const esc = (v: string) => v.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+
+function element(tag: string, attrs: [string, string | true][]): string {
+  const body = attrs.map(([k, v]) => (v === true ? ` ${k}` : ` ${k}="${esc(v)}"`)).join('');
+  return `<${tag}${body}></${tag}>`;
+}
+
+function script(url: string): string {
+  return `<script type="module" src="${esc(url)}"></script>`;
+}
+
+function flags(o: SnippetOptions, play: boolean): [string, true][] {
+  const out: [string, true][] = [];
+  if (play) out.push(['autoplay', true]);
+  if (o.controls) out.push(['controls', true]);
+  if (o.plots) out.push(['plots', true]);
+  return out;
+}
+
+/** `<decflow-curve>` from the Curves lab's URL parameters (preset / pts, n, tau, pf, spf, play). */
+export function curveSnippet(p: URLSearchParams, o: SnippetOptions & { flows?: readonly string[] }): string {
+  const a: [string, string | true][] = [];
+  const pts = p.get('pts');
+  if (pts) a.push(['points', pts]);
+  else a.push(['preset', p.get('preset') ?? 'star']);
+  if (p.has('n')) a.push(['n', p.get('n')!]);
+  if (o.flows && o.flows.join(',') !== FLOWS.join(',')) a.push(['flows', o.flows.join(',')]);
+  const tau = p.get('tau') ?? '0.25', pf = p.get('pf') ?? '0.5';
+  if (p.has('tau') || p.has('pf')) a.push(['step', tau === pf ? tau : `${tau},${pf}`]);
+  if (p.has('spf')) a.push(['steps-per-frame', p.get('spf')!]);
+  a.push(...flags(o, p.get('play') === '1'));
+  return `${script(o.moduleUrl)}\n${element('decflow-curve', a)}`;
+}
+
+/** `<decflow-surface>` from the Surfaces lab's URL parameters (mesh, ops, t, color, norm, wire, play). */
+export function surfaceSnippet(p: URLSearchParams, o: SnippetOptions): string {
+  const a: [string, string | true][] = [['example', p.get('mesh') ?? 'noisy-sphere']];
+  if (p.has('ops')) a.push(['operators', p.get('ops')!]);
+  if (p.has('t')) a.push(['step', p.get('t')!]);
+  if (p.has('color')) a.push(['colormap', p.get('color')!]);
+  if (p.has('norm')) a.push(['normalize', p.get('norm')!]);
+  if (p.get('wire') === '1') a.push(['wireframe', true]);
+  a.push(...flags(o, p.get('play') === '1'));
+  return `${script(o.moduleUrl)}\n${element('decflow-surface', a)}`;
+}
