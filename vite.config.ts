@@ -2,6 +2,7 @@
 import { resolve } from 'node:path';
 import { readFileSync } from 'node:fs';
 import { defineConfig } from 'vite';
+import { docsPlugin } from './scripts/docs-plugin.mjs';
 
 const pkg = JSON.parse(readFileSync(resolve(import.meta.dirname, 'package.json'), 'utf8'));
 
@@ -11,6 +12,8 @@ export default defineConfig({
   root: resolve(import.meta.dirname, 'web'),
   publicDir: resolve(import.meta.dirname, 'public'),
   base: './',
+  // docs/*.md → dist/docs/*.html (getting started, embedding, API, flows, conventions).
+  plugins: [docsPlugin(resolve(import.meta.dirname, 'docs'))],
   build: {
     outDir: resolve(import.meta.dirname, 'dist'),
     emptyOutDir: true,

@@ -1,10 +1,22 @@
 // File input for CLI commands: read a file or fail with a message that names it.
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+
+/** Same limit as the kernels' OBJ reader (decflow_dec::obj::MAX_BYTES), checked before reading. */
+export const MAX_INPUT_BYTES = 256 * 1024 * 1024;
 import { CliError, guard } from './wasm.mjs';
 
 /** @param {string | undefined} path @param {string} what */
 export function readInput(path, what) {
   if (!path) throw new CliError(`missing input: give the ${what} file`, 2);
+  let size;
+  try {
+    size = statSync(path).size;
+  } catch (e) {
+    throw new CliError(`${path}: cannot read (${e.code ?? e.message})`);
+  }
+  if (size > MAX_INPUT_BYTES) {
+    throw new CliError(`${path}: the file is ${Math.round(size / 2 ** 20)} MB; the limit is ${MAX_INPUT_BYTES / 2 ** 20} MB`);
+  }
   try {
     return readFileSync(path);
   } catch (e) {

@@ -1,5 +1,8 @@
 // A static file server for dist/ (used by the e2e tests): serves the site at `/` and again under a
 // sub-path (`/course/notes/decflow/`) to prove that every asset URL is relative. Loopback only.
+// Extra mounts for the embedding tests: `/lib/` is the library build (dist-lib/, so a plain
+// `vite build` of the site keeps it), `/embed-pages/` the static test pages, and a deep sub-path
+// (COPY_PATH) a copy of the library that a test makes in test-results/lib-copy/.
 import { createReadStream, existsSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { extname, join, normalize, resolve } from 'node:path';
@@ -11,12 +14,26 @@ const TYPES = {
   '.png': 'image/png', '.obj': 'text/plain; charset=utf-8', '.md': 'text/markdown; charset=utf-8',
 };
 export const SUB_PATH = '/course/notes/decflow/';
+export const COPY_PATH = '/some/other/host/path/';
+const MOUNTS = [
+  ['/lib/', join(ROOT, 'dist-lib')],
+  ['/embed-pages/', join(ROOT, 'tests', 'e2e', 'embed-pages')],
+  [COPY_PATH, join(ROOT, 'test-results', 'lib-copy')],
+];
 
 export function startStaticServer({ dir = join(ROOT, 'dist'), port = 4173, host = '127.0.0.1' } = {}) {
-  const root = resolve(dir);
+  const site = resolve(dir);
   const server = createServer((req, res) => {
     let path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     if (path.startsWith(SUB_PATH)) path = '/' + path.slice(SUB_PATH.length);
+    let root = site;
+    for (const [prefix, d] of MOUNTS) {
+      if (path.startsWith(prefix)) {
+        root = resolve(d);
+        path = '/' + path.slice(prefix.length);
+        break;
+      }
+    }
     if (path.endsWith('/')) path += 'index.html';
     const file = normalize(join(root, path));
     if (!file.startsWith(root) || !existsSync(file) || !statSync(file).isFile()) {

@@ -5,6 +5,8 @@ import { renderStatus, type StatusState } from './app/status';
 import { createCurvesLab } from './labs/curves/lab';
 import { createSurfacesLab } from './labs/surfaces/lab';
 import { loadKernels } from './wasm/kernels';
+import { curveSnippet, surfaceSnippet } from './embed/snippet';
+import { embedButton, libraryUrl } from './widgets/embed-dialog';
 
 declare const __APP_VERSION__: string;
 
@@ -28,8 +30,12 @@ async function boot() {
   renderStatus(statusEl, status);
 
   const labs = {
-    curves: createCurvesLab(document.getElementById('lab-curves')!, kernels),
-    surfaces: createSurfacesLab(document.getElementById('lab-surfaces')!, kernels),
+    curves: createCurvesLab(document.getElementById('lab-curves')!, kernels, {
+      toolbar: (state) => [embedButton('curve-embed', () => curveSnippet(state().params, { moduleUrl: libraryUrl(), controls: true, plots: true }))],
+    }),
+    surfaces: createSurfacesLab(document.getElementById('lab-surfaces')!, kernels, {
+      toolbar: (state) => [embedButton('surface-embed', () => surfaceSnippet(state().params, { moduleUrl: libraryUrl(), controls: true, plots: true }))],
+    }),
   };
   const route = () => {
     const lab = parseHash(location.hash).lab;

@@ -5,6 +5,9 @@ export interface FileDropOptions {
   accept: string;
   label: string;
   onFile(name: string, bytes: Uint8Array): void;
+  /** Refuse larger files before reading them (memory stays bounded). */
+  maxBytes?: number;
+  onError?(message: string): void;
 }
 
 /** Make `target` a drop zone and return a picker button to put in a toolbar. */
@@ -19,7 +22,12 @@ export function attachFileDrop(target: HTMLElement, opts: FileDropOptions): HTML
   button.textContent = opts.label;
   button.addEventListener('click', () => input.click());
   const read = async (file: File | undefined) => {
-    if (file) opts.onFile(file.name, new Uint8Array(await file.arrayBuffer()));
+    if (!file) return;
+    if (opts.maxBytes !== undefined && file.size > opts.maxBytes) {
+      opts.onError?.(`${file.name}: the file is ${Math.round(file.size / 2 ** 20)} MB; the limit is ${Math.round(opts.maxBytes / 2 ** 20)} MB`);
+      return;
+    }
+    opts.onFile(file.name, new Uint8Array(await file.arrayBuffer()));
   };
   input.addEventListener('change', () => {
     void read(input.files?.[0]);

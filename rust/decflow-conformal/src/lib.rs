@@ -1,1 +1,49 @@
-//! Conformal curvature flow (in progress).
+//! # decflow-conformal — conformal curvature flow via spin transformations
+//!
+//! Conformal Willmore flow of Crane, Pinkall and Schröder (2013, "Robust fairing via
+//! conformal curvature flow"), in the vertex-λ discretisation of flows-spec §4.2: the flow
+//! runs in curvature space (ρ̇ = −2H), and each step realises the curvature change by the
+//! closest integrable spin transformation df̃ = λ̄ df λ, which is conformal by construction.
+//!
+//! * [`quaternion`] — quaternions and their 4×4 real blocks (flows-spec §0.3);
+//! * [`direction`] — ρ = τ·P(−2H), P the A-orthogonal projection off {1, N_x, N_y, N_z}
+//!   (§4.3–4.4);
+//! * [`pattern`] — fixed sparsity patterns (vertex adjacency, and in 4×4 blocks);
+//! * [`dirac`] — E(ρ) = (D − R)ᵀM_F(D − R) by the per-face block formula (§4.2);
+//! * [`eigen`] — shifted inverse iteration with one Cholesky (§4.2);
+//! * [`edges`] — transformed edges ẽ (§4.2);
+//! * [`poisson`] — the cotan Poisson reconstruction (§4.2);
+//! * [`normalize`] — centroid, area, rotation alignment, Procrustes (§4.2, §4.7);
+//! * [`distortion`] — QC distortion and corner-angle change relative to the input (§8);
+//! * [`ConformalFlow`] — the stepper with phase marks and guards; [`bench`](mod@bench) — benchmark cases.
+//!
+//! **Supported input**: closed, connected, consistently oriented genus-0 manifolds without
+//! degenerate faces. Genus ≥ 1 is refused with a clear error ([`ConformalError`]): the
+//! 2013 paper's extra integrability conditions for handles (flows-spec §4.4) are not
+//! implemented, and with only {1, N} the flow of tori breaks down.
+//!
+//! Sparse linear algebra: [`decflow_flows::CholeskySolver`] (faer sparse Cholesky, symbolic
+//! analysis once per pattern). No clock is read and no thread is started (wasm32).
+
+#![allow(clippy::needless_range_loop)] // index loops are intentional in the numeric code
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > 0.0)` is meant to be true for NaN
+
+pub mod bench;
+pub mod dirac;
+pub mod direction;
+pub mod distortion;
+pub mod edges;
+pub mod eigen;
+mod error;
+mod flow;
+pub mod normalize;
+mod options;
+pub mod pattern;
+pub mod poisson;
+pub mod quaternion;
+
+pub use eigen::{EigenOptions, EigenResult};
+pub use error::{ConformalError, StepFailure, TopologyIssue};
+pub use flow::{check_supported, ConformalFlow, ConformalStepReport, Phase};
+pub use options::ConformalOptions;
+pub use quaternion::Quaternion;

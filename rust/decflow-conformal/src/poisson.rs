@@ -63,6 +63,11 @@ impl PoissonSolver {
         PoissonSolver { matrix, solver: CholeskySolver::new(), weights: Vec::new(), rhs: Vec::new(), pinned, free }
     }
 
+    /// The pinned vertex.
+    pub fn pinned(&self) -> usize {
+        self.pinned
+    }
+
     /// The solver (for its statistics: analyses, factorisations).
     pub fn cholesky(&self) -> &CholeskySolver {
         &self.solver
@@ -130,7 +135,6 @@ impl PoissonSolver {
         self.solver.solve_in_place(&mut self.rhs, 3)?;
         out.clear();
         out.extend((0..n).map(|i| [self.rhs[i], self.rhs[n + i], self.rhs[2 * n + i]]));
-        let _ = self.pinned;
         // misfit of the least-squares fit
         let (mut s, mut k) = (0.0, 0usize);
         for (e, &[a, b]) in mesh.edges().iter().enumerate() {

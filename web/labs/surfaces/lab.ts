@@ -104,7 +104,13 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: Sur
   select.append(new Option('(file)', ''));
   const message = el('span', { className: 'lab-message', id: 'surface-message' });
   message.setAttribute('role', 'status');
-  const picker = attachFileDrop(root, { accept: '.obj,text/plain', label: 'Open OBJ…', onFile: (n, b) => loadObj(n, b) });
+  const picker = attachFileDrop(root, {
+    accept: '.obj,text/plain',
+    label: 'Open OBJ…',
+    onFile: (n, b) => loadObj(n, b),
+    maxBytes: 256 * 2 ** 20, // the kernels' OBJ limit (decflow_dec::obj::MAX_BYTES)
+    onError: (m) => report(m, true),
+  });
   const bar = el('div', { className: 'toolbar' });
   bar.append(el('h2', { textContent: 'Surfaces' }), select, picker,
     el('span', { className: 'hint', textContent: 'or drop an .obj file here' }), message);

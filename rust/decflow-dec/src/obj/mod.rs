@@ -23,7 +23,7 @@
 mod reader;
 mod writer;
 
-pub use reader::{read_obj, read_obj_str};
+pub use reader::{read_obj, read_obj_str, MAX_BYTES, MAX_TRIANGLES, MAX_VERTICES};
 pub use writer::write_obj;
 
 use std::fmt;

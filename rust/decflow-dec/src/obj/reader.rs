@@ -18,10 +18,22 @@ fn show(tok: &str) -> String {
     if t.len() < tok.len() { format!("{t}…") } else { t }
 }
 
+/// Size limits (docs/robustness.md): inputs above them are refused with a message naming the limit,
+/// so memory stays bounded (a 2M-vertex, 4M-face mesh fits; WASM memory is at most 4 GB).
+pub const MAX_BYTES: usize = 256 << 20;
+/// Largest number of vertices accepted.
+pub const MAX_VERTICES: usize = 4_000_000;
+/// Largest number of triangles (after fan triangulation) accepted.
+pub const MAX_TRIANGLES: usize = 8_000_000;
+
 /// Reads OBJ text given as bytes (so that non-UTF-8 input is reported with its line).
 ///
 /// Errors: an [`ObjError`] naming the first offending line — see [`ObjErrorKind`].
 pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
+    if bytes.len() > MAX_BYTES {
+        let mb = |b: usize| b / (1 << 20);
+        return Err(err(0, ObjErrorKind::TooLarge, format!("the file is {} MB; the limit is {} MB", mb(bytes.len()), mb(MAX_BYTES))));
+    }
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     let mut out = ObjData::default();
     // positive indices may refer forward: checked after the whole file is read
@@ -66,8 +78,8 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                 if n > 7 {
                     return Err(err(line_no, ObjErrorKind::BadVertex, format!("vertex has {n} numbers (at most 7: x y z [w] or x y z r g b)")));
                 }
-                if out.positions.len() >= u32::MAX as usize - 1 {
-                    return Err(err(line_no, ObjErrorKind::TooLarge, "too many vertices".into()));
+                if out.positions.len() >= MAX_VERTICES {
+                    return Err(err(line_no, ObjErrorKind::TooLarge, format!("too many vertices: the limit is {MAX_VERTICES}")));
                 }
                 out.positions.push(c);
             }
@@ -108,6 +120,9 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                 }
                 if max_pos as usize > out.positions.len() {
                     pending.push((line_no, max_pos));
+                }
+                if out.faces.len() + refs.len() - 2 > MAX_TRIANGLES {
+                    return Err(err(line_no, ObjErrorKind::TooLarge, format!("too many faces: the limit is {MAX_TRIANGLES} triangles")));
                 }
                 for i in 1..refs.len() - 1 {
                     out.faces.push([refs[0], refs[i], refs[i + 1]]);

@@ -1,0 +1,132 @@
+//! Errors of the conformal flow.
+
+use decflow_dec::geometry::GeometryError;
+use decflow_flows::SolveError;
+use std::fmt;
+
+/// Why a mesh is refused by [`crate::ConformalFlow::new`] (flows-spec §4.4: only closed
+/// genus-0 surfaces are supported; the genus ≥ 1 integrability conditions are not
+/// implemented).
+#[derive(Clone, Debug, PartialEq)]
+pub enum TopologyIssue {
+    /// Closed orientable manifold of genus ≥ 1.
+    Genus(i64),
+    /// The mesh has boundary loops.
+    Boundary { loops: usize },
+    /// Non-manifold edges / vertices, or duplicate faces.
+    NonManifold { edges: usize, vertices: usize },
+    /// Faces are not consistently oriented.
+    Inconsistent,
+    /// More than one connected component.
+    Components(usize),
+    /// No faces.
+    Empty,
+}
+
+/// A failed step (the mesh was left as it was before the step).
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepFailure {
+    /// The inverse iteration's relative residual stayed above the limit.
+    EigenResidual { residual: f64, limit: f64 },
+    /// A linear solve failed (phase "factor", "eigen" or "poisson").
+    Solver { phase: &'static str, error: SolveError },
+    /// The new positions contain NaN or ∞.
+    NonFinite,
+    /// `count` faces flipped their normal relative to the previous step (first: `first`).
+    InvertedFaces { count: usize, first: usize },
+    /// `count` faces became degenerate (area ≤ 1e-12 of the mean face area).
+    DegenerateFaces { count: usize },
+    /// The Willmore energy grew by more than the allowed relative increase.
+    WillmoreIncrease { before: f64, after: f64, limit: f64 },
+}
+
+/// Errors of [`crate::ConformalFlow`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConformalError {
+    /// The mesh is not a closed genus-0 surface (see [`TopologyIssue`]).
+    UnsupportedTopology(TopologyIssue),
+    /// The input has degenerate (zero-area or repeated-vertex) faces.
+    DegenerateInput { faces: usize },
+    /// Positions do not fit the mesh or are not finite.
+    Geometry(GeometryError),
+    /// An option is out of range.
+    InvalidOption(&'static str),
+    /// The step τ (or ρ) is not finite, or ρ has the wrong length.
+    InvalidStep(String),
+    /// The step failed; the previous mesh is kept.
+    StepFailed { tau: Option<f64>, failure: StepFailure },
+}
+
+impl fmt::Display for TopologyIssue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TopologyIssue::Genus(g) => write!(f, "this mesh has genus {g}"),
+            TopologyIssue::Boundary { loops } => write!(f, "this mesh has a boundary ({loops} boundary loops)"),
+            TopologyIssue::NonManifold { edges, vertices } => write!(
+                f,
+                "this mesh is not a manifold ({edges} non-manifold edges, {vertices} non-manifold vertices, or duplicate faces)"
+            ),
+            TopologyIssue::Inconsistent => write!(f, "this mesh's faces are not consistently oriented"),
+            TopologyIssue::Components(k) => write!(f, "this mesh has {k} connected components"),
+            TopologyIssue::Empty => write!(f, "this mesh has no faces"),
+        }
+    }
+}
+
+impl fmt::Display for StepFailure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepFailure::EigenResidual { residual, limit } => write!(
+                f,
+                "the Dirac eigenproblem did not converge (relative residual {residual:.2e} > {limit:.1e})"
+            ),
+            StepFailure::Solver { phase, error } => write!(f, "the {phase} solve failed: {error}"),
+            StepFailure::NonFinite => write!(f, "the new positions are not finite"),
+            StepFailure::InvertedFaces { count, first } => {
+                write!(f, "{count} triangles flipped (first: face {first})")
+            }
+            StepFailure::DegenerateFaces { count } => write!(f, "{count} triangles collapsed to zero area"),
+            StepFailure::WillmoreIncrease { before, after, limit } => write!(
+                f,
+                "the Willmore energy increased from {before:.6} to {after:.6} (more than {:.2} %)",
+                100.0 * limit
+            ),
+        }
+    }
+}
+
+impl fmt::Display for ConformalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConformalError::UnsupportedTopology(t) => {
+                write!(f, "conformal flow currently supports closed genus-0 surfaces; {t}")
+            }
+            ConformalError::DegenerateInput { faces } => write!(
+                f,
+                "conformal flow needs non-degenerate triangles; this mesh has {faces} zero-area or repeated-vertex faces"
+            ),
+            ConformalError::Geometry(e) => write!(f, "invalid positions: {e}"),
+            ConformalError::InvalidOption(m) => write!(f, "invalid option: {m}"),
+            ConformalError::InvalidStep(m) => write!(f, "invalid step: {m}"),
+            ConformalError::StepFailed { tau: Some(tau), failure } => write!(
+                f,
+                "conformal step with τ = {tau} failed: {failure}; the mesh was kept as it was before the step. \
+                 Try a smaller step (e.g. τ = {})",
+                tau / 2.0
+            ),
+            ConformalError::StepFailed { tau: None, failure } => write!(
+                f,
+                "spin transformation failed: {failure}; the mesh was kept as it was before it. \
+                 Try a smaller curvature change ρ"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ConformalError {}
+
+impl From<GeometryError> for ConformalError {
+    fn from(e: GeometryError) -> Self {
+        ConformalError::Geometry(e)
+    }
+}

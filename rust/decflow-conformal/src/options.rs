@@ -1,0 +1,61 @@
+//! Options of [`crate::ConformalFlow`].
+
+use crate::eigen::EigenOptions;
+
+/// Settings of the conformal flow (defaults in brackets).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConformalOptions {
+    /// Inverse iteration settings ([`EigenOptions::default`]).
+    pub eigen: EigenOptions,
+    /// Project ρ̇ off {1, N_x, N_y, N_z} (flows-spec §4.4) [true].
+    pub project_constraints: bool,
+    /// Area-weighted centroid to the origin and total area back to the input's
+    /// (flows-spec §4.2 normalisation) [true].
+    pub normalize: bool,
+    /// Rotate each result onto the previous positions (Kabsch, area-weighted) to remove the
+    /// global rotation of the λq freedom (flows-spec §4.7) [true].
+    pub align_rotation: bool,
+    /// Fail the step when the eigen residual (unit-sphere units) exceeds this [1e-6].
+    pub max_eigen_residual: f64,
+    /// Fail the step when W grows by more than this, relatively [0.01]; `f64::INFINITY`
+    /// turns the check off (e.g. for the sign test with ρ = +2τPH).
+    pub max_willmore_increase: f64,
+    /// Fail the step when a face normal flips relative to the previous step [true].
+    pub check_inversions: bool,
+}
+
+impl Default for ConformalOptions {
+    fn default() -> Self {
+        ConformalOptions {
+            eigen: EigenOptions::default(),
+            project_constraints: true,
+            normalize: true,
+            align_rotation: true,
+            max_eigen_residual: 1e-6,
+            max_willmore_increase: 0.01,
+            check_inversions: true,
+        }
+    }
+}
+
+impl ConformalOptions {
+    pub(crate) fn validate(&self) -> Result<(), &'static str> {
+        let e = &self.eigen;
+        if !(e.shift_epsilon.is_finite() && e.shift_epsilon > 0.0) {
+            return Err("eigen.shift_epsilon must be finite and > 0");
+        }
+        if e.max_iterations == 0 || e.max_iterations > 1000 {
+            return Err("eigen.max_iterations must be in 1..=1000");
+        }
+        if !(e.tolerance >= 0.0) {
+            return Err("eigen.tolerance must be ≥ 0");
+        }
+        if !(self.max_eigen_residual > 0.0) {
+            return Err("max_eigen_residual must be > 0");
+        }
+        if !(self.max_willmore_increase >= 0.0) {
+            return Err("max_willmore_increase must be ≥ 0");
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,271 @@
+// The typed JS API over the kernels wasm: meshes and their DEC operators, Betti numbers of
+// simplicial complexes, and each flow as a stepper object. Call `await ready()` once first.
+import { guard, loadKernels, type Kernels, type Mesh as WasmMesh } from '../wasm/kernels';
+import type { MeshInfo, MeshProblem } from '../labs/surfaces/mesh-info';
+
+export type { MeshInfo, MeshProblem };
+
+let K: Kernels | undefined;
+
+/** Load the kernels wasm (once per page, shared with the elements). */
+export async function ready(): Promise<void> {
+  K = await loadKernels();
+}
+
+function k(): Kernels {
+  if (!K) throw new Error('decflow: call `await ready()` before using the kernels');
+  return K;
+}
+
+/** Version of the kernels compiled into the wasm. */
+export function kernelsVersion(): string {
+  return k().kernelsVersion();
+}
+
+/** A sparse matrix as (row, col, value) triplets, row-major order. */
+export interface SparseMatrix {
+  nrows: number;
+  ncols: number;
+  rows: Uint32Array;
+  cols: Uint32Array;
+  values: Float64Array;
+}
+
+/** DEC operators of a mesh (docs/conventions.md): d, ⋆ (diagonal) and their inverses, Laplacians. */
+export type OperatorName =
+  | 'd0' | 'd1' | 'hodge0' | 'hodge1' | 'hodge2' | 'hodge0_inv' | 'hodge1_inv' | 'hodge2_inv'
+  | 'laplacian' | 'umbrella' | 'scale_umbrella';
+
+export type SurfaceExample = 'noisy-sphere' | 'noisy-torus' | 'bumpy-blob';
+
+/** A triangle mesh (connectivity and positions). Free it when done (wasm memory). */
+export class Mesh {
+  private constructor(private readonly m: WasmMesh) {}
+
+  /** Parse an OBJ file (text or bytes); throws `OBJ line N: …` on malformed input. */
+  static fromObj(obj: string | Uint8Array): Mesh {
+    const bytes = typeof obj === 'string' ? new TextEncoder().encode(obj) : obj;
+    return new Mesh(guard('reading the OBJ', () => k().Mesh.fromObjBytes(bytes)));
+  }
+
+  /** From flat xyz positions and triangles (three indices each). */
+  static fromArrays(positions: ArrayLike<number>, faces: ArrayLike<number>): Mesh {
+    return new Mesh(guard('making the mesh', () => k().Mesh.fromArrays(Float64Array.from(positions), Uint32Array.from(faces))));
+  }
+
+  /** A generated example surface (`resolution`: icosphere level for the sphere and the blob). */
+  static example(name: SurfaceExample, resolution = 4): Mesh {
+    const data = guard('example', () => k().exampleSurface(name, resolution));
+    try {
+      return Mesh.fromArrays(data.positions, data.faces);
+    } finally {
+      data.free();
+    }
+  }
+
+  /** A torus of revolution (radii R, r; nu × nv quads split in two). */
+  static torus(R = 1, r = 0.4, nu = 48, nv = 24): Mesh {
+    const data = guard('torus', () => k().torusMesh(R, r, nu, nv));
+    try {
+      return Mesh.fromArrays(data.positions, data.faces);
+    } finally {
+      data.free();
+    }
+  }
+
+  get vertexCount(): number {
+    return this.m.vertexCount;
+  }
+  get edgeCount(): number {
+    return this.m.edgeCount;
+  }
+  get faceCount(): number {
+    return this.m.faceCount;
+  }
+  /** xyz interleaved (a copy). */
+  get positions(): Float64Array {
+    return this.m.positions;
+  }
+  /** Triangles, three vertex indices each (a copy). */
+  get faces(): Uint32Array {
+    return this.m.faces;
+  }
+  /** Edges `[tail, head]` flattened, in the documented numbering. */
+  get edges(): Uint32Array {
+    return this.m.edges;
+  }
+
+  /** Topology and diagnostics: counts, χ, genus, Betti numbers, components, problems. */
+  info(): MeshInfo {
+    return JSON.parse(guard('mesh info', () => this.m.infoJson())) as MeshInfo;
+  }
+
+  /** Betti numbers (β0, β1, β2). */
+  betti(): number[] {
+    return this.info().betti;
+  }
+
+  /** One DEC operator as a sparse matrix. */
+  operator(name: OperatorName): SparseMatrix {
+    const t = guard(`operator ${name}`, () => this.m.operator(name));
+    try {
+      return { nrows: t.nrows, ncols: t.ncols, rows: t.rows, cols: t.cols, values: t.values };
+    } finally {
+      t.free();
+    }
+  }
+
+  /** OBJ text at full precision. */
+  toObj(): string {
+    return this.m.toObj();
+  }
+
+  free(): void {
+    this.m.free();
+  }
+}
+
+/** Face counts, Euler characteristic and Betti numbers of an abstract simplicial complex. */
+export interface ComplexInfo {
+  fVector: number[];
+  eulerCharacteristic: number;
+  betti: number[];
+}
+
+/** A simplicial complex (dimension ≤ 3) from its maximal simplices, e.g. `[[0, 1, 2], [2, 3]]`. */
+export function complex(simplices: readonly (readonly number[])[]): ComplexInfo {
+  const sizes = Uint32Array.from(simplices.map((s) => s.length));
+  const vertices = Uint32Array.from(simplices.flat());
+  const j = JSON.parse(guard('complex', () => k().complexJson(sizes, vertices))) as { f_vector: number[]; euler_characteristic: number; betti: number[] };
+  return { fVector: j.f_vector, eulerCharacteristic: j.euler_characteristic, betti: j.betti };
+}
+
+export type CurvePresetName = 'circle' | 'star' | 'ellipse' | 'figure-eight' | 'doubly-wound' | 'noisy-circle';
+
+/** A preset closed curve with n points (x, y interleaved). */
+export function curvePreset(name: CurvePresetName, n = 128): Float64Array {
+  return guard('preset', () => k().curvePreset(name, n));
+}
+
+/** `positions` (explicit flow of ∫κ² ds on the vertices), `isometric` (curvature space, the curve
+ *  may open) or `isometric-closed` (curvature space, constrained to stay closed). */
+export type CurveFlowKind = 'positions' | 'isometric' | 'isometric-closed';
+
+export interface CurveReport {
+  step: number;
+  energy: number;
+  length: number;
+  closureError: number;
+  turningNumber: number;
+  maxEdgeLengthChange: number;
+}
+
+/** One curve flow as a stepper: `step(τ)` advances it, `points` is the current curve. */
+export class CurveFlow {
+  private readonly f: InstanceType<Kernels['CurveFlow']>;
+
+  constructor(points: ArrayLike<number>, readonly kind: CurveFlowKind) {
+    this.f = guard('starting the flow', () => new (k().CurveFlow)(Float64Array.from(points), kind));
+  }
+
+  /** One step of raw size τ (world units for `positions`; in (0, 1) for the isometric flows). */
+  step(tau: number): CurveReport {
+    return toCurveReport(guard('a flow step', () => this.f.step(tau)));
+  }
+
+  /** `count` steps; for `positions`, τ is a fraction of the estimated maximum stable step. */
+  run(count: number, tau: number): CurveReport {
+    let r = this.report();
+    for (let i = 0; i < count; i++) r = this.step(this.kind === 'positions' ? tau * this.tauMax() : tau);
+    return r;
+  }
+
+  /** Estimated maximum stable step (1 for the isometric flows). */
+  tauMax(): number {
+    return guard('estimating the stable step', () => this.f.tauMax());
+  }
+
+  report(): CurveReport {
+    return toCurveReport(this.f.report());
+  }
+
+  /** Current points, x, y interleaved. */
+  get points(): Float64Array {
+    return this.f.points();
+  }
+
+  free(): void {
+    this.f.free();
+  }
+}
+
+function toCurveReport(r: Float64Array): CurveReport {
+  return { step: r[0], energy: r[1], length: r[2], closureError: r[3], turningNumber: r[4], maxEdgeLengthChange: r[6] };
+}
+
+export interface SurfaceFlowOptions {
+  laplacian: 'cotan' | 'umbrella' | 'scale-umbrella';
+  /** Keep the Laplacian of the input mesh (linear flow) instead of rebuilding it every step. */
+  fixedLaplacian: boolean;
+  normalize: 'none' | 'center' | 'volume' | 'area';
+  fixBoundary: boolean;
+  solver: 'auto' | 'direct' | 'cg';
+}
+
+export interface SurfaceReport {
+  step: number;
+  volume: number;
+  area: number;
+  willmore: number;
+  [key: string]: unknown;
+}
+
+const SURFACE_DEFAULTS: SurfaceFlowOptions = { laplacian: 'cotan', fixedLaplacian: false, normalize: 'volume', fixBoundary: false, solver: 'auto' };
+
+/** Implicit mean curvature flow (backward Euler) of a triangle mesh, as a stepper. */
+export class SurfaceFlow {
+  private readonly f: InstanceType<Kernels['SurfaceFlow']>;
+  readonly options: SurfaceFlowOptions;
+
+  constructor(mesh: Mesh | { positions: ArrayLike<number>; faces: ArrayLike<number> }, options: Partial<SurfaceFlowOptions> = {}) {
+    const o = (this.options = { ...SURFACE_DEFAULTS, ...options });
+    const pos = Float64Array.from(mesh.positions), faces = Uint32Array.from(mesh.faces);
+    this.f = guard('starting the flow', () => new (k().SurfaceFlow)(pos, faces, o.laplacian, o.fixedLaplacian, o.normalize, o.fixBoundary, o.solver));
+  }
+
+  /** One step of the scale-free size t (in units of h², the mean squared edge length; 1 for umbrella). */
+  step(t = 1): SurfaceReport {
+    return this.stepWorld(t * this.f.timeUnit());
+  }
+
+  /** One step of size t in world units. */
+  stepWorld(t: number): SurfaceReport {
+    return JSON.parse(guard('a flow step', () => this.f.step(t))) as SurfaceReport;
+  }
+
+  report(): SurfaceReport {
+    return JSON.parse(this.f.state()) as SurfaceReport;
+  }
+
+  get positions(): Float64Array {
+    return this.f.positions();
+  }
+
+  /** Signed mean curvature per vertex (a sphere has H = 1/r > 0). */
+  meanCurvature(): Float64Array {
+    return this.f.meanCurvature();
+  }
+
+  /** Distance of each vertex from its input position. */
+  displacement(): Float64Array {
+    return this.f.displacement();
+  }
+
+  reset(): void {
+    this.f.reset();
+  }
+
+  free(): void {
+    this.f.free();
+  }
+}

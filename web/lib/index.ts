@@ -1,0 +1,10 @@
+// decflow as a library: `<decflow-curve>` and `<decflow-surface>` (registered on import) and the
+// typed kernels API. Built by `npm run build:lib` into dist-lib/decflow.js (+ .d.ts).
+import { defineElements } from '../embed/define';
+
+export { DecflowCurve } from '../embed/curve-element';
+export { DecflowSurface } from '../embed/surface-element';
+export { defineElements };
+export * from './api';
+
+defineElements();
