@@ -112,7 +112,9 @@ for (const [label, make] of cases) {
     const kinds = info.problems.map((p) => `${p.count} ${p.kind.replace(/_/g, ' ')}`).join(', ');
     result = `ok: V ${info.vertices}, F ${info.faces}, χ ${info.euler_characteristic}, manifold ${info.manifold}${kinds ? `; ${kinds}` : ''}`;
   } else {
-XX
+    const msg = r.stderr.trim().split('\n')
+      .filter((l) => !/^\d+ [\d.]+$/.test(l) && !l.startsWith('Command exited'))
+      .join(' ').replace(path, '<file>');
     result = `refused (exit ${r.status}): ${msg || r.error?.message}`;
   }
   rows.push([label, result.replace(/\|/g, '\\|'), `${(kb / 1024).toFixed(0)} MB`, `${secs.toFixed(2)} s`]);
