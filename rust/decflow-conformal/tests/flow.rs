@@ -1,0 +1,399 @@
+//! flows-spec §8 Flow 4: checkable properties of the conformal flow.
+
+use decflow_conformal::dirac::{dirac_factors, dirac_matrix};
+use decflow_conformal::direction::{constraint_basis, inner, orthonormalize};
+use decflow_conformal::eigen::{inverse_iteration, EigenOptions};
+use decflow_conformal::normalize::procrustes_align;
+use decflow_conformal::*;
+use decflow_dec::generate::surfaces::{grid, icosphere, torus};
+use decflow_dec::geometry;
+use decflow_dec::TriangleMesh;
+use decflow_flows::examples::{bumpy_blob, ellipsoid, noisy_sphere};
+use decflow_flows::CholeskySolver;
+use nalgebra::{DMatrix, Matrix3, Vector3};
+use nalgebra_sparse::{CooMatrix, CscMatrix};
+
+const ELLIPSOID: [f64; 3] = [1.0, 0.7, 0.5];
+
+fn flow(m: &TriangleMesh, p: &[[f64; 3]]) -> ConformalFlow {
+    ConformalFlow::new(m.clone(), p.to_vec(), ConformalOptions::default()).expect("supported mesh")
+}
+
+fn dense(a: &CscMatrix<f64>) -> DMatrix<f64> {
+    let mut d = DMatrix::zeros(a.nrows(), a.ncols());
+    for (r, c, v) in a.triplet_iter() {
+        d[(r, c)] += *v;
+    }
+    d
+}
+
+fn max_abs(d: &DMatrix<f64>) -> f64 {
+    d.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// Max vertex distance after the best similarity of `x` onto `y`, relative to the size of y.
+fn similarity_distance(x: &[[f64; 3]], y: &[[f64; 3]]) -> f64 {
+    let w = vec![1.0; x.len()];
+    let a = procrustes_align(x, y, &w);
+    let size = y.iter().map(|q| (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt()).fold(0.0f64, f64::max);
+    a.iter()
+        .zip(y)
+        .map(|(a, b)| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt())
+        .fold(0.0f64, f64::max)
+        / size
+}
+
+fn reference_icosphere_willmore() -> f64 {
+    let (m, p) = icosphere(4);
+    flow(&m, &p).willmore()
+}
+
+/// A slightly irregular small mesh: level-1 ellipsoid with deterministic bumps.
+fn small_mesh(level: u32) -> (TriangleMesh, Vec<[f64; 3]>) {
+    let (m, mut p) = ellipsoid(level, ELLIPSOID);
+    for (i, q) in p.iter_mut().enumerate() {
+        let s = 1.0 + 0.05 * ((i as f64) * 1.7).sin();
+        *q = [q[0] * s, q[1] * s, q[2] * s];
+    }
+    (m, p)
+}
+
+#[test]
+fn assembly_equals_explicit_product() {
+    let (m, p) = small_mesh(1);
+    let rho: Vec<f64> = (0..m.n_vertices()).map(|i| 0.3 * ((i as f64) * 0.9).cos()).collect();
+    let e = dense(&dirac_matrix(&m, &p, &rho));
+    let (d, r, af) = dirac_factors(&m, &p, &rho);
+    let dr = &d - &r;
+    let mut mf = CooMatrix::new(4 * af.len(), 4 * af.len());
+    for (f, &a) in af.iter().enumerate() {
+        for c in 0..4 {
+            mf.push(4 * f + c, 4 * f + c, a);
+        }
+    }
+    let mf = CscMatrix::from(&mf);
+    let prod = &(&dr.transpose() * &mf) * &dr;
+    let prod = dense(&prod);
+    let scale = max_abs(&prod);
+    let diff = max_abs(&(&e - &prod));
+    assert!(diff <= 1e-12 * scale, "|E − (D−R)ᵀM_F(D−R)| = {diff:e}, scale {scale}");
+    let asym = max_abs(&(&e - e.transpose()));
+    assert!(asym <= 1e-14 * scale, "E not symmetric: {asym:e}");
+    // D annihilates constants (edges of a face sum to zero)
+    let ones: Vec<f64> = (0..4 * m.n_vertices()).map(|i| if i % 4 == 0 { 1.0 } else { 0.0 }).collect();
+    let dd = dense(&d);
+    let v = &dd * DMatrix::from_column_slice(ones.len(), 1, &ones);
+    assert!(max_abs(&v) <= 1e-12 * max_abs(&dd));
+}
+
+#[test]
+fn smallest_eigenvalue_has_multiplicity_four() {
+    let (m, p) = small_mesh(2);
+    let f = flow(&m, &p);
+    let rho = f.willmore_rho(0.5);
+    let e = dense(&dirac_matrix(&m, &p, &rho));
+    let a = geometry::barycentric_vertex_areas(&m, &p).unwrap();
+    let n = 4 * m.n_vertices();
+    let mut c = e.clone();
+    for i in 0..n {
+        for j in 0..n {
+            c[(i, j)] /= (a[i / 4] * a[j / 4]).sqrt();
+        }
+    }
+    let mut ev: Vec<f64> = c.symmetric_eigen().eigenvalues.iter().cloned().collect();
+    ev.sort_by(|x, y| x.partial_cmp(y).unwrap());
+    println!("smallest eigenvalues: {:?}", &ev[..9]);
+    assert!(ev[0] > -1e-10 * ev[n - 1], "E is PSD");
+    for k in 1..4 {
+        assert!((ev[k] - ev[0]).abs() <= 1e-8 * ev[4], "eigenvalue {k} = {} vs {}", ev[k], ev[0]);
+    }
+    assert!(ev[4] > 10.0 * ev[0] && ev[4] > ev[0] + 1e-6, "gap after the first quadruple");
+    for k in 5..8 {
+        assert!((ev[k] - ev[4]).abs() <= 1e-8 * ev[n - 1], "second quadruple");
+    }
+}
+
+#[test]
+fn inverse_iteration_converges_and_rho_zero_is_trivial() {
+    let (m, p) = ellipsoid(4, ELLIPSOID);
+    let f = flow(&m, &p);
+    let a = geometry::barycentric_vertex_areas(&m, &p).unwrap();
+    let total: f64 = a.iter().sum();
+    for (rho, label) in [(f.willmore_rho(0.5), "willmore"), (vec![0.0; m.n_vertices()], "zero")] {
+        let mut k = dirac_matrix(&m, &p, &rho);
+        let mean_d: f64 = (0..k.nrows()).map(|i| k.get_entry(i, i).unwrap().into_value()).sum::<f64>() / k.nrows() as f64;
+        let sigma = 1e-10 * mean_d / (total / a.len() as f64);
+        for (i, &ai) in a.iter().enumerate() {
+            for c in 0..4 {
+                if let Some(nalgebra_sparse::SparseEntryMut::NonZero(v)) = k.get_entry_mut(4 * i + c, 4 * i + c) {
+                    *v += sigma * ai;
+                }
+            }
+        }
+        let mut s = CholeskySolver::new();
+        s.factor(&k).unwrap();
+        let opts = EigenOptions { min_iterations: 1, tolerance: 1e-10, ..Default::default() };
+        let r = inverse_iteration(&k, sigma, &a, &mut s, &opts, total / (4.0 * std::f64::consts::PI)).unwrap();
+        println!("{label}: γ = {:.3e}, residual {:.2e} after {} iterations", r.eigenvalue, r.residual, r.iterations);
+        assert!(r.residual < 1e-10 && r.iterations <= 3, "{label}: residual {:e} in {}", r.residual, r.iterations);
+        if label == "zero" {
+            assert!(r.eigenvalue.abs() < 1e-12, "γ(ρ=0) = {:e}", r.eigenvalue);
+            // λ constant
+            let l0 = &r.lambda[0..4];
+            let norm0 = l0.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let spread = (0..m.n_vertices())
+                .map(|i| (0..4).map(|c| (r.lambda[4 * i + c] - l0[c]).powi(2)).sum::<f64>().sqrt())
+                .fold(0.0f64, f64::max);
+            assert!(spread <= 1e-9 * norm0, "λ spread {spread:e}");
+        } else {
+            assert!(r.eigenvalue > 0.0);
+        }
+    }
+}
+
+#[test]
+fn rho_zero_returns_input_up_to_similarity() {
+    for (m, p) in [ellipsoid(3, ELLIPSOID), bumpy_blob(3), noisy_sphere(3, 0.3, 2)] {
+        let mut f = flow(&m, &p);
+        let r = f.spin_transform(&vec![0.0; m.n_vertices()]).unwrap();
+        let d = similarity_distance(f.positions(), &p);
+        assert!(d <= 1e-10, "ρ = 0 moved the mesh by {d:e} (relative)");
+        assert!(r.qc_max - 1.0 < 1e-9, "qc_max {}", r.qc_max);
+        assert!((r.willmore - r.willmore_before).abs() <= 1e-9 * r.willmore);
+    }
+}
+
+#[test]
+fn sign_of_rho() {
+    let (m, p) = ellipsoid(4, ELLIPSOID);
+    let tau = 0.25;
+    let mut down = flow(&m, &p);
+    let w0 = down.willmore();
+    let rho = down.willmore_rho(tau);
+    let r = down.spin_transform(&rho).unwrap();
+    assert!(r.willmore < w0 - 0.1, "ρ = −2τPH: {w0} → {}", r.willmore);
+    let opts = ConformalOptions { max_willmore_increase: f64::INFINITY, ..Default::default() };
+    let mut up = ConformalFlow::new(m.clone(), p.clone(), opts).unwrap();
+    let neg: Vec<f64> = rho.iter().map(|x| -x).collect();
+    let r = up.spin_transform(&neg).unwrap();
+    assert!(r.willmore > w0 + 0.1, "ρ = +2τPH: {w0} → {}", r.willmore);
+}
+
+#[test]
+fn projection_removes_constraints() {
+    for (m, p) in [ellipsoid(4, ELLIPSOID), bumpy_blob(3), noisy_sphere(3, 0.5, 3)] {
+        let f = flow(&m, &p);
+        let rho = f.willmore_rho(1.0);
+        let a = f.vertex_areas();
+        let nr = inner(&rho, &rho, a).sqrt();
+        assert!(nr > 0.0);
+        for c in constraint_basis(f.vertex_normals()) {
+            let nc = inner(&c, &c, a).sqrt();
+            let ip = inner(&rho, &c, a);
+            assert!(ip.abs() <= 1e-12 * nr * nc, "⟨ρ, c⟩ = {ip:e}, ‖ρ‖ {nr}, ‖c‖ {nc}");
+        }
+        // the orthonormal basis is orthonormal
+        let onb = orthonormalize(&constraint_basis(f.vertex_normals()), a);
+        assert_eq!(onb.len(), 4);
+        for i in 0..4 {
+            for j in 0..4 {
+                let v = inner(&onb[i], &onb[j], a);
+                assert!((v - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+    }
+}
+
+#[test]
+fn willmore_decreases_monotonically() {
+    let w_ref = reference_icosphere_willmore();
+    assert!((w_ref - 12.55).abs() < 0.01, "icosphere-4 W = {w_ref}");
+    for (name, (m, p)) in [("ellipsoid", ellipsoid(4, ELLIPSOID)), ("bumpy", bumpy_blob(4))] {
+        for tau in [0.1, 0.25, 0.5, 0.75] {
+            let mut f = flow(&m, &p);
+            let mut w = f.willmore();
+            let mut hist = vec![w];
+            for _ in 0..4 {
+                let r = f.step(tau).unwrap_or_else(|e| panic!("{name} τ={tau}: {e}"));
+                assert!(r.willmore < w, "{name} τ={tau}: W rose {w} → {}", r.willmore);
+                assert!(r.eigen_residual < 1e-10, "{name}: residual {}", r.eigen_residual);
+                w = r.willmore;
+                hist.push(w);
+            }
+            println!("{name} τ={tau}: {hist:.5?}");
+            if tau == 0.5 {
+                assert!((w - w_ref).abs() <= 0.005 * w_ref, "{name}: W after 4 steps {w} vs {w_ref}");
+            }
+        }
+    }
+}
+
+#[test]
+fn ellipsoid_run_is_conformal() {
+    let (m, p) = ellipsoid(4, ELLIPSOID);
+    let mut f = flow(&m, &p);
+    let mut last = None;
+    for _ in 0..3 {
+        last = Some(f.step(0.5).unwrap());
+    }
+    let r = last.unwrap();
+    println!(
+        "QC {:.4}/{:.4}, angles {:.3}/{:.3} deg, W {:.5}",
+        r.qc_mean, r.qc_max, r.angle_change_mean_deg, r.angle_change_max_deg, r.willmore
+    );
+    assert!(r.qc_mean <= 1.03 && r.qc_max <= 1.05, "QC {} / {}", r.qc_mean, r.qc_max);
+    assert!(r.angle_change_mean_deg <= 1.0 && r.angle_change_max_deg <= 2.0);
+    let d = f.face_distortion();
+    assert_eq!(d.len(), m.n_faces());
+    let mean = d.iter().sum::<f64>() / d.len() as f64;
+    assert!((mean - r.qc_mean).abs() < 1e-12 && d.iter().all(|&x| x >= 1.0));
+    assert!((r.area - f.target_area()).abs() <= 1e-10 * r.area, "area restored");
+    let c = decflow_conformal::normalize::weighted_centroid(f.positions(), f.vertex_areas());
+    assert!(c.iter().all(|x| x.abs() < 1e-12), "centroid at the origin: {c:?}");
+}
+
+#[test]
+fn round_sphere_is_nearly_fixed() {
+    let (m, p) = icosphere(3);
+    let mut f = flow(&m, &p);
+    let r = f.step(0.5).unwrap();
+    let d = similarity_distance(f.positions(), &p);
+    println!("icosphere-3: displacement {d:e}, W {} → {}", r.willmore_before, r.willmore);
+    assert!(d <= 1e-3, "sphere moved by {d}");
+}
+
+#[test]
+fn willmore_invariant_under_similarities() {
+    let (m, p) = bumpy_blob(3);
+    let rot = Matrix3::from(nalgebra::Rotation3::from_euler_angles(0.3, -1.1, 2.0));
+    let (s, t) = (3.7, Vector3::new(1.0, -2.0, 0.5));
+    let q: Vec<[f64; 3]> = p
+        .iter()
+        .map(|x| {
+            let v = s * (rot * Vector3::new(x[0], x[1], x[2])) + t;
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    let (mut a, mut b) = (flow(&m, &p), flow(&m, &q));
+    assert!((a.willmore() - b.willmore()).abs() <= 1e-12 * a.willmore());
+    let (ra, rb) = (a.step(0.5).unwrap(), b.step(0.5).unwrap());
+    assert!((ra.willmore - rb.willmore).abs() <= 1e-9 * ra.willmore, "{} vs {}", ra.willmore, rb.willmore);
+    assert!((ra.eigen_residual - rb.eigen_residual).abs() <= 1e-10, "residual is scale-invariant");
+    // the flow commutes with similarities
+    let d = similarity_distance(b.positions(), a.positions());
+    assert!(d <= 1e-8, "flows differ by {d:e}");
+}
+
+fn shared_dir() -> Option<std::path::PathBuf> {
+    if let Ok(d) = std::env::var("DECFLOW_SHARED") {
+        return Some(d.into());
+    }
+    let d = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
+    d.exists().then_some(d)
+}
+
+#[test]
+fn spot_flows_without_inversions() {
+    let Some(dir) = shared_dir() else {
+        println!("skipped: shared/ not found (set DECFLOW_SHARED)");
+        return;
+    };
+    let path = dir.join("meshes/spot.obj");
+    let Ok(bytes) = std::fs::read(&path) else {
+        println!("skipped: {} not present", path.display());
+        return;
+    };
+    let (m, p) = decflow_dec::obj::read_obj(&bytes).unwrap().to_mesh().unwrap();
+    let mut f = flow(&m, &p);
+    let mut w = f.willmore();
+    print!("spot ({} V): W {w:.4}", m.n_vertices());
+    for _ in 0..3 {
+        // the inversion guard (face normal vs previous step) is on by default: Ok means no flip
+        let r = f.step(0.5).unwrap_or_else(|e| panic!("spot: {e}"));
+        print!(" → {:.4} (QC {:.3}/{:.3}, res {:.1e})", r.willmore, r.qc_mean, r.qc_max, r.eigen_residual);
+        assert!(r.willmore < w);
+        w = r.willmore;
+    }
+    println!();
+    // no face inverted relative to the input (after aligning rotation)
+    let a = procrustes_align(f.positions(), &p, &vec![1.0; p.len()]);
+    let (n0, n1) = (geometry::face_normals(&m, &p).unwrap(), geometry::face_normals(&m, &a).unwrap());
+    let flipped = n0.iter().zip(&n1).filter(|(x, y)| x[0] * y[0] + x[1] * y[1] + x[2] * y[2] <= 0.0).count();
+    println!("faces with normal turned > 90° vs input: {flipped}");
+}
+
+#[test]
+fn unsupported_meshes_get_clear_errors() {
+    let (m, p) = torus(1.0, 0.4, 24, 12).unwrap();
+    let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("torus refused");
+    let msg = e.to_string();
+    assert!(msg.contains("closed genus-0") && msg.contains("genus 1"), "{msg}");
+    assert_eq!(e, ConformalError::UnsupportedTopology(TopologyIssue::Genus(1)));
+
+    let (m, p) = grid(4, 4);
+    let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("disc refused");
+    assert!(e.to_string().contains("boundary"), "{e}");
+
+    let (m1, p1) = icosphere(1);
+    let nv = m1.n_vertices() as u32;
+    let mut faces = m1.faces().to_vec();
+    faces.extend(m1.faces().iter().map(|f| [f[0] + nv, f[1] + nv, f[2] + nv]));
+    let mut p2 = p1.clone();
+    p2.extend(p1.iter().map(|q| [q[0] + 3.0, q[1], q[2]]));
+    let m2 = TriangleMesh::new(2 * nv as usize, faces).unwrap();
+    let e = ConformalFlow::new(m2, p2, ConformalOptions::default()).err().expect("two spheres refused");
+    assert!(e.to_string().contains("2 connected components"), "{e}");
+
+    let (m, mut p) = icosphere(1);
+    p[0] = p[1];
+    let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("degenerate refused");
+    assert!(matches!(e, ConformalError::DegenerateInput { .. }), "{e}");
+}
+
+#[test]
+fn failed_step_keeps_the_mesh_and_suggests_a_smaller_step() {
+    let (m, p) = ellipsoid(3, ELLIPSOID);
+    let opts = ConformalOptions { max_willmore_increase: 0.0, ..Default::default() };
+    let mut f = ConformalFlow::new(m.clone(), p.clone(), opts).unwrap();
+    // W must not grow at all: −τ turns the flow uphill
+    let e = f.step(-0.5).err().expect("uphill step refused");
+    assert!(matches!(e, ConformalError::StepFailed { failure: StepFailure::WillmoreIncrease { .. }, .. }), "{e}");
+    assert!(e.to_string().contains("smaller step"), "{e}");
+    assert_eq!(f.positions(), &p[..]);
+    assert_eq!(f.steps(), 0);
+    assert!(f.step(f64::NAN).is_err());
+    // and the flow still works afterwards
+    let r = f.step(0.5).unwrap();
+    assert!(r.willmore < r.willmore_before);
+}
+
+#[test]
+fn phases_marks_and_symbolic_reuse() {
+    let (m, p) = bumpy_blob(3);
+    let mut f = flow(&m, &p);
+    let mut seen = Vec::new();
+    let r1 = f.step_with_marks(0.5, &mut |ph| seen.push(ph)).unwrap();
+    assert_eq!(seen, Phase::ALL.to_vec());
+    assert!(!r1.symbolic_reused);
+    let r2 = f.step(0.5).unwrap();
+    assert!(r2.symbolic_reused);
+    assert_eq!(f.eigen_solver_stats().analyses, 1);
+    assert_eq!(f.poisson_solver_stats().analyses, 1);
+    assert_eq!(r2.step, 2);
+    f.reset();
+    assert_eq!(f.positions(), &p[..]);
+    assert_eq!(f.steps(), 0);
+}
+
+#[test]
+fn unreferenced_vertices_stay_put() {
+    let (m, mut p) = bumpy_blob(3);
+    let n = m.n_vertices();
+    p.push([5.0, 5.0, 5.0]);
+    let m2 = TriangleMesh::new(n + 1, m.faces().to_vec()).unwrap();
+    let mut f = flow(&m2, &p);
+    let mut g = flow(&m, &p[..n]);
+    let (r, s) = (f.step(0.5).unwrap(), g.step(0.5).unwrap());
+    assert_eq!(f.positions()[n], [5.0, 5.0, 5.0]);
+    assert!((r.willmore - s.willmore).abs() <= 1e-9 * s.willmore);
+}
