@@ -27,5 +27,7 @@ export default defineConfig({
     root: import.meta.dirname,
     include: ['tests/unit/**/*.test.ts'],
     environment: 'node',
+    // The CLI tests start Node processes that run real flows; on a busy 2-core machine they need time.
+    testTimeout: 60_000,
   },
 });

@@ -199,6 +199,12 @@ test('the Embed snippet of the Surfaces lab reproduces the view in a fresh page'
   await expect(page.locator('#surface-viewport')).toHaveAttribute('data-ready', 'true');
   const snippet = await snippetFrom(page, '#surface-embed');
   expect(snippet).toContain('<decflow-surface example="noisy-torus" operators="cotan,umbrella" step="2" colormap="mean-curvature" controls plots></decflow-surface>');
+  // Playing is part of the URL (and of the snippet) too.
+  await page.click('#surface-play');
+  await expect(page).toHaveURL(/[?&]play=1/);
+  expect(await snippetFrom(page, '#surface-embed')).toContain(' autoplay controls plots>');
+  await page.click('#surface-play');
+  await expect(page).not.toHaveURL(/play=1/);
   const fresh = await freshPage(page, snippet);
   const el = fresh.locator('decflow-surface');
   await ready(el);

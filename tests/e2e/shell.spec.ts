@@ -21,7 +21,7 @@ test('tabs and #/ routes switch between the two labs', async ({ page }) => {
   await expect(page.locator('#lab-curves')).toBeVisible();
   await expect(page.locator('#lab-surfaces')).toBeHidden();
   await page.click('#tab-surfaces');
-  await expect(page).toHaveURL(/#\/surfaces$/);
+  await expect(page).toHaveURL(/#\/surfaces(\?|$)/);
   await expect(page.locator('#lab-surfaces')).toBeVisible();
   await expect(page.locator('#lab-curves')).toBeHidden();
   await expect(page.locator('#tab-surfaces')).toHaveAttribute('aria-selected', 'true');

@@ -2,37 +2,54 @@
 //! input").
 //!
 //! * **Quasi-conformal distortion** of face f: σ_max/σ_min of the affine map J taking the
-//!   **input** triangle onto the **current** triangle (each in its own plane). With the
-//!   edge Gram matrices G = [u_a·u_b] (input, edges u_1 = f_j − f_i, u_2 = f_k − f_i) and
-//!   G̃ (current), σ₁², σ₂² are the eigenvalues of G⁻¹G̃: with t = tr(G⁻¹G̃),
-//!   d = det G̃/det G, σ²_{1,2} = (t ± √(t² − 4d))/2. 1 for a similarity; ∞ for a
-//!   degenerate current face.
+//!   **input** triangle onto the **current** triangle (each in its own plane, edges
+//!   u_1 = f_j − f_i, u_2 = f_k − f_i): 1 for a similarity, ∞ for a degenerate face.
+//!   Orientation is not seen here (the flow's inversion guard checks flips).
 //! * **Corner-angle change**: |θ̃ − θ| per corner, current vs input, in degrees.
 
 use crate::dirac::{cross, dot, norm, sub};
 use decflow_dec::TriangleMesh;
 
 /// σ_max/σ_min of the affine map from triangle (a, b, c) to (ã, b̃, c̃) (module docs).
+/// Computed from the 2×2 matrix J = V U⁻¹ in orthonormal frames of the two planes, with
+/// the closed form σ_{1,2} = Q ± R (Q = |(J₀₀+J₁₁, J₁₀−J₀₁)|/2, R = |(J₀₀−J₁₁, J₁₀+J₀₁)|/2),
+/// which stays accurate to rounding near 1 (unlike the eigenvalue formula of the Gram
+/// matrices, which loses half the digits there).
 pub fn triangle_qc(from: [[f64; 3]; 3], to: [[f64; 3]; 3]) -> f64 {
-    let (u1, u2) = (sub(from[1], from[0]), sub(from[2], from[0]));
-    let (v1, v2) = (sub(to[1], to[0]), sub(to[2], to[0]));
-    let (g11, g12, g22) = (dot(u1, u1), dot(u1, u2), dot(u2, u2));
-    let (h11, h12, h22) = (dot(v1, v1), dot(v1, v2), dot(v2, v2));
-    let det_g = g11 * g22 - g12 * g12;
-    let det_h = h11 * h22 - h12 * h12;
-    if !(det_g > 0.0) || !(det_h > 0.0) {
-        return f64::INFINITY;
+    // 2D coordinates of the second and third vertex in a frame of the triangle's plane
+    fn frame(t: [[f64; 3]; 3]) -> Option<[[f64; 2]; 2]> {
+        let (u1, u2) = (sub(t[1], t[0]), sub(t[2], t[0]));
+        let l1 = norm(u1);
+        if !(l1 > 0.0) {
+            return None;
+        }
+        let x = dot(u1, u2) / l1;
+        let y = norm(cross(u1, u2)) / l1;
+        if !(y > 0.0) {
+            return None;
+        }
+        Some([[l1, 0.0], [x, y]]) // columns: the two edge vectors
     }
-    // tr(G⁻¹ H) with G⁻¹ = [g22 −g12; −g12 g11]/det G
-    let t = (g22 * h11 - 2.0 * g12 * h12 + g11 * h22) / det_g;
-    let d = det_h / det_g;
-    let disc = (t * t - 4.0 * d).max(0.0).sqrt();
-    let s1 = 0.5 * (t + disc);
-    let s2 = 0.5 * (t - disc);
+    let (Some(u), Some(v)) = (frame(from), frame(to)) else {
+        return f64::INFINITY;
+    };
+    // U = [u1 u2] = [[u00, u10], [0, u11]] (upper triangular), U⁻¹ explicit
+    let (a, b, d) = (u[0][0], u[1][0], u[1][1]);
+    let inv = [[1.0 / a, -b / (a * d)], [0.0, 1.0 / d]];
+    let vm = [[v[0][0], v[1][0]], [v[0][1], v[1][1]]];
+    let mut j = [[0.0; 2]; 2];
+    for r in 0..2 {
+        for c in 0..2 {
+            j[r][c] = vm[r][0] * inv[0][c] + vm[r][1] * inv[1][c];
+        }
+    }
+    let q = 0.5 * ((j[0][0] + j[1][1]).powi(2) + (j[1][0] - j[0][1]).powi(2)).sqrt();
+    let r = 0.5 * ((j[0][0] - j[1][1]).powi(2) + (j[1][0] + j[0][1]).powi(2)).sqrt();
+    let (s1, s2) = (q + r, (q - r).abs());
     if !(s2 > 0.0) {
         return f64::INFINITY;
     }
-    (s1 / s2).sqrt().max(1.0)
+    (s1 / s2).max(1.0)
 }
 
 /// Per-face QC distortion of `current` relative to `input` (module docs).

@@ -17,19 +17,45 @@
 //!
 //! Iterations stop after at least `min_iterations` once the residual is ≤ `tolerance`, or
 //! after `max_iterations`.
+//!
+//! # Krylov acceleration ([`EigenMethod::Krylov`], the default)
+//! Plain inverse iteration converges like (γ₀/γ₄)^k (γ₄ the next quaternionic quadruple),
+//! which is slow when ρ is far from integrable (e.g. spot at τ = 0.5: W = 133, residual still
+//! 6e-4 after 40 iterations). [`smallest_eigenpair`] keeps every iterate instead: the basis
+//! v₀ = λ⁰, v_{k+1} = K⁻¹M v_k, M-orthonormalised (twice), and takes the Rayleigh–Ritz
+//! vector of E in span(v₀ … v_k) (shift-invert Lanczos with full reorthogonalisation; one
+//! solve per iteration with the same factorisation; restarted from the Ritz vector every
+//! [`KRYLOV_BASIS`] vectors). Its iterate k is never worse than inverse iteration's, which
+//! lies in the same space. E commutes with right multiplication by constant quaternions, so
+//! each eigenspace meets the Krylov space of a single start vector in one real direction:
+//! the quadruple multiplicity does not slow it down. Starting from λ = 1 keeps the gauge.
 
 use crate::pattern::csc_mul;
 use decflow_flows::{CholeskySolver, SolveError};
 use nalgebra_sparse::CscMatrix;
 
+/// Which iteration [`smallest_eigenpair`] runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EigenMethod {
+    /// Plain shifted inverse power iteration (flows-spec §4.2).
+    Power,
+    /// Inverse iteration with Rayleigh–Ritz on all iterates (module docs).
+    Krylov,
+}
+
+/// Largest Krylov basis before a restart.
+pub const KRYLOV_BASIS: usize = 24;
+
 /// Settings of the inverse iteration.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EigenOptions {
+    /// Power or Krylov-accelerated (default Krylov).
+    pub method: EigenMethod,
     /// Relative shift ε (module docs). Default 1e-10.
     pub shift_epsilon: f64,
     /// Iterations always done. Default 3 (flows-spec §4.2: 3 iterations reach ~3e-12).
     pub min_iterations: usize,
-    /// Iteration cap. Default 8.
+    /// Iteration (= solve) cap. Default 40.
     pub max_iterations: usize,
     /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-11.
     pub tolerance: f64,
@@ -37,7 +63,13 @@ pub struct EigenOptions {
 
 impl Default for EigenOptions {
     fn default() -> Self {
-        EigenOptions { shift_epsilon: 1e-10, min_iterations: 3, max_iterations: 8, tolerance: 1e-11 }
+        EigenOptions {
+            method: EigenMethod::Krylov,
+            shift_epsilon: 1e-10,
+            min_iterations: 3,
+            max_iterations: 40,
+            tolerance: 1e-11,
+        }
     }
 }
 
@@ -136,4 +168,145 @@ pub fn inverse_iteration(
         }
     }
     Ok(EigenResult { lambda: x, eigenvalue: gamma, residual, iterations: it })
+}
+
+/// M-weighted inner product of two 4|V| vectors.
+fn mdot(mass: &[f64], x: &[f64], y: &[f64]) -> f64 {
+    let mut s = 0.0;
+    for (i, &m) in mass.iter().enumerate() {
+        let (a, b) = (&x[4 * i..4 * i + 4], &y[4 * i..4 * i + 4]);
+        s += m * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+    }
+    s
+}
+
+/// Smallest eigenpair of E λ = γ M λ with the method of `options` (module docs), on a
+/// **factored** `solver` holding K = E + σM (`k` is the same matrix).
+///
+/// Errors: those of [`CholeskySolver::solve_in_place`].
+pub fn smallest_eigenpair(
+    k: &CscMatrix<f64>,
+    sigma: f64,
+    mass: &[f64],
+    solver: &mut CholeskySolver,
+    options: &EigenOptions,
+    residual_scale: f64,
+) -> Result<EigenResult, SolveError> {
+    match options.method {
+        EigenMethod::Power => inverse_iteration(k, sigma, mass, solver, options, residual_scale),
+        EigenMethod::Krylov => krylov(k, sigma, mass, solver, options, residual_scale),
+    }
+}
+
+fn krylov(
+    k: &CscMatrix<f64>,
+    sigma: f64,
+    mass: &[f64],
+    solver: &mut CholeskySolver,
+    options: &EigenOptions,
+    residual_scale: f64,
+) -> Result<EigenResult, SolveError> {
+    let n = mass.len();
+    let len = 4 * n;
+    let max_it = options.max_iterations.max(options.min_iterations).max(1);
+    // start λ_i = (1, 0, 0, 0) (flows-spec §4.2)
+    let mut start = vec![0.0; len];
+    for i in 0..n {
+        start[4 * i] = 1.0;
+    }
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    let mut kbasis: Vec<Vec<f64>> = Vec::new();
+    let mut lambda = start.clone();
+    let (mut gamma, mut residual, mut it) = (0.0, f64::INFINITY, 0usize);
+    let mut w = vec![0.0; len];
+    let push = |v: &mut Vec<f64>, basis: &mut Vec<Vec<f64>>, kbasis: &mut Vec<Vec<f64>>| -> bool {
+        for _pass in 0..2 {
+            for b in basis.iter() {
+                let c = mdot(mass, v, b);
+                v.iter_mut().zip(b).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        let nv = mdot(mass, v, v).sqrt();
+        if !(nv > 0.0 && nv.is_finite()) {
+            return false;
+        }
+        v.iter_mut().for_each(|x| *x /= nv);
+        let mut kv = vec![0.0; len];
+        csc_mul(k, v, &mut kv);
+        basis.push(std::mem::take(v));
+        kbasis.push(kv);
+        true
+    };
+    let mut v0 = start;
+    if !push(&mut v0, &mut basis, &mut kbasis) {
+        return Err(SolveError::NonFinite { what: "right-hand side", index: 0 });
+    }
+    while it < max_it {
+        // next Krylov vector K⁻¹ M v_last (flows-spec §4.2: solve (E + σM) λ' = M λ)
+        let last = basis.last().expect("basis is never empty");
+        for i in 0..n {
+            for c in 0..4 {
+                w[4 * i + c] = mass[i] * last[4 * i + c];
+            }
+        }
+        solver.solve_in_place(&mut w, 1)?;
+        it += 1;
+        let mut v = w.clone();
+        let grew = push(&mut v, &mut basis, &mut kbasis);
+        // Rayleigh–Ritz: H = Vᵀ K V (V M-orthonormal), smallest eigenpair
+        let m = basis.len();
+        let mut h = nalgebra::DMatrix::<f64>::zeros(m, m);
+        for a in 0..m {
+            for b in a..m {
+                let s: f64 = basis[a].iter().zip(&kbasis[b]).map(|(x, y)| x * y).sum();
+                h[(a, b)] = s;
+                h[(b, a)] = s;
+            }
+        }
+        let eig = h.symmetric_eigen();
+        let (mut imin, mut theta) = (0usize, f64::INFINITY);
+        for (i, &t) in eig.eigenvalues.iter().enumerate() {
+            if t < theta {
+                theta = t;
+                imin = i;
+            }
+        }
+        let y = eig.eigenvectors.column(imin);
+        lambda.iter_mut().for_each(|x| *x = 0.0);
+        let mut klam = vec![0.0; len];
+        for a in 0..m {
+            let ya = y[a];
+            lambda.iter_mut().zip(&basis[a]).for_each(|(x, b)| *x += ya * b);
+            klam.iter_mut().zip(&kbasis[a]).for_each(|(x, b)| *x += ya * b);
+        }
+        let nl = mdot(mass, &lambda, &lambda).sqrt();
+        lambda.iter_mut().for_each(|x| *x /= nl);
+        klam.iter_mut().for_each(|x| *x /= nl);
+        // residual Eλ − γMλ = Kλ − θMλ, γ = θ − σ
+        gamma = theta - sigma;
+        let (mut r2, mut m2) = (0.0, 0.0);
+        for i in 0..n {
+            for c in 0..4 {
+                let p = 4 * i + c;
+                let ml = mass[i] * lambda[p];
+                let r = klam[p] - theta * ml;
+                r2 += r * r;
+                m2 += ml * ml;
+            }
+        }
+        residual = (r2.sqrt() / m2.sqrt()) * residual_scale;
+        if it >= options.min_iterations && residual <= options.tolerance {
+            break;
+        }
+        if !grew || basis.len() >= KRYLOV_BASIS {
+            // restart from the Ritz vector
+            basis.clear();
+            kbasis.clear();
+            let mut v = lambda.clone();
+            if !push(&mut v, &mut basis, &mut kbasis) {
+                break;
+            }
+        }
+    }
+    Ok(EigenResult { lambda, eigenvalue: gamma, residual, iterations: it })
 }

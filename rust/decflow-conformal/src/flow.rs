@@ -6,27 +6,34 @@
 //!    A-orthogonal projection off {1, N_x, N_y, N_z} ([`crate::direction`], §4.3–4.4);
 //! 2. **assemble** — E(ρ) per face and corner pair ([`crate::dirac`], §4.2);
 //! 3. **factor** — K = E + σM_V, one sparse Cholesky (symbolic analysis reused, §4.2);
-//! 4. **eigen** — shifted inverse iteration ([`crate::eigen`], §4.2);
+//! 4. **eigen** — shifted inverse iteration, Krylov-accelerated ([`crate::eigen`], §4.2);
 //! 5. **edges** — transformed edges ẽ ([`crate::edges`], §4.2);
 //! 6. **poisson** — (−C) f̃ = ∇·ẽ with the current cotan weights ([`crate::poisson`], §4.2);
 //! 7. **normalize** — centroid to the origin, area back to A0, rotation onto the previous
 //!    step ([`crate::normalize`], §4.2, §4.7);
-//! 8. **check** — guards (non-finite positions, flipped or collapsed faces relative to the
-//!    previous step, W increase, eigen residual checked after step 4), then H, N, A and W of
+//! 8. **check** — guards (non-finite positions, collapsed faces, inverted faces, W increase;
+//!    the eigen residual is checked after step 4), then H, N, A and W of
 //!    the new surface and the distortion relative to the **input** ([`crate::distortion`]).
 //!
 //! A failed step returns [`ConformalError::StepFailed`] and leaves the mesh as it was.
+//!
+//! **Inverted face** (guard): a face f whose new normal ñ_f points against the normal the
+//! spin transformation prescribes, i.e. ñ_f · R(λ̄_f n_f λ_f) ≤ 0 with n_f the previous
+//! step's normal, λ_f = λ_i + λ_j + λ_k and R the global alignment rotation. A large step
+//! may legitimately turn a face by more than 90° (spot's ears at τ = 0.5), so the
+//! comparison is with the locally rotated previous normal, not with the previous normal.
 
 use crate::dirac::{assemble_dirac, cross, dot, norm, sub};
 use crate::direction::willmore_rho;
 use crate::distortion::{angle_change_deg, face_distortion, mean_max};
 use crate::edges::transformed_edges;
-use crate::eigen::{add_mass_shift, inverse_iteration};
+use crate::eigen::{add_mass_shift, smallest_eigenpair};
 use crate::error::{ConformalError, StepFailure, TopologyIssue};
 use crate::normalize::{best_rotation, weighted_centroid};
 use crate::options::ConformalOptions;
 use crate::pattern::VertexPattern;
 use crate::poisson::PoissonSolver;
+use crate::quaternion::Quaternion;
 use decflow_dec::diagnostics::diagnose;
 use decflow_dec::geometry;
 use decflow_dec::TriangleMesh;
@@ -445,7 +452,7 @@ impl ConformalFlow {
         // 4. inverse iteration (flows-spec §4.2)
         let total_area: f64 = self.area.iter().sum();
         let res_scale = total_area / (4.0 * std::f64::consts::PI);
-        let eig = inverse_iteration(&self.k, sigma, &self.area, &mut self.eig, &self.options.eigen, res_scale)
+        let eig = smallest_eigenpair(&self.k, sigma, &self.area, &mut self.eig, &self.options.eigen, res_scale)
             .map_err(|error| Self::fail(tau, StepFailure::Solver { phase: "eigen", error }))?;
         mark(Phase::Eigen);
         if !(eig.residual <= self.options.max_eigen_residual) {
@@ -484,6 +491,7 @@ impl ConformalFlow {
             self.newp = newp;
             return Err(Self::fail(tau, StepFailure::NonFinite));
         }
+        let mut global_rot = nalgebra::Matrix3::<f64>::identity();
         if self.options.normalize || self.options.align_rotation {
             let fa = geometry::barycentric_vertex_areas(&self.mesh, &newp).expect("finite positions");
             let c = weighted_centroid(&newp, &fa);
@@ -498,6 +506,7 @@ impl ConformalFlow {
             if self.options.align_rotation {
                 let w: Vec<f64> = self.area.clone();
                 let rot = best_rotation(&newp, &self.positions, &w);
+                global_rot = rot;
                 let c = weighted_centroid(&newp, &fa);
                 for (q, &r) in newp.iter_mut().zip(&self.referenced) {
                     if r {
@@ -517,9 +526,27 @@ impl ConformalFlow {
         for (fi, (a, b)) in self.fnormals.iter().zip(&fn_new).enumerate() {
             if !(norm(*b) > 1e-12 * mean_2a) {
                 degenerate += 1;
-            } else if self.options.check_inversions && !(dot(*a, *b) > 0.0) {
-                flipped += 1;
-                first = first.min(fi);
+            } else if self.options.check_inversions {
+                // the spin transformation turns the face by λ_f (df̃ = λ̄ df λ): the expected
+                // normal is R_global · (λ̄_f n_f λ_f); a realised face pointing against it is
+                // inverted (a plain comparison with n_f would flag legitimate large turns)
+                let f = self.mesh.faces()[fi];
+                let mut q = Quaternion::ZERO;
+                for &v in &f {
+                    let v = v as usize;
+                    q += Quaternion::from_array([
+                        eig.lambda[4 * v],
+                        eig.lambda[4 * v + 1],
+                        eig.lambda[4 * v + 2],
+                        eig.lambda[4 * v + 3],
+                    ]);
+                }
+                let t = (q.conj() * Quaternion::imaginary(*a) * q).imag();
+                let t = global_rot * Vector3::new(t[0], t[1], t[2]);
+                if !(dot([t[0], t[1], t[2]], *b) > 0.0) {
+                    flipped += 1;
+                    first = first.min(fi);
+                }
             }
         }
         if degenerate > 0 || flipped > 0 {

@@ -42,7 +42,7 @@ pub mod pattern;
 pub mod poisson;
 pub mod quaternion;
 
-pub use eigen::{EigenOptions, EigenResult};
+pub use eigen::{EigenMethod, EigenOptions, EigenResult};
 pub use error::{ConformalError, StepFailure, TopologyIssue};
 pub use flow::{check_supported, ConformalFlow, ConformalStepReport, Phase};
 pub use options::ConformalOptions;

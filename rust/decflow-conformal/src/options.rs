@@ -20,7 +20,8 @@ pub struct ConformalOptions {
     /// Fail the step when W grows by more than this, relatively [0.01]; `f64::INFINITY`
     /// turns the check off (e.g. for the sign test with ρ = +2τPH).
     pub max_willmore_increase: f64,
-    /// Fail the step when a face normal flips relative to the previous step [true].
+    /// Fail the step when a face is inverted: its normal flips relative to the previous
+    /// step's normal turned by the local rotation of λ ([`crate::ConformalFlow`] docs) [true].
     pub check_inversions: bool,
 }
 

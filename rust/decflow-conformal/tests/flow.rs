@@ -132,7 +132,7 @@ fn inverse_iteration_converges_and_rho_zero_is_trivial() {
         }
         let mut s = CholeskySolver::new();
         s.factor(&k).unwrap();
-        let opts = EigenOptions { min_iterations: 1, tolerance: 1e-10, ..Default::default() };
+        let opts = EigenOptions { method: EigenMethod::Power, min_iterations: 1, tolerance: 1e-10, ..Default::default() };
         let r = inverse_iteration(&k, sigma, &a, &mut s, &opts, total / (4.0 * std::f64::consts::PI)).unwrap();
         println!("{label}: γ = {:.3e}, residual {:.2e} after {} iterations", r.eigenvalue, r.residual, r.iterations);
         assert!(r.residual < 1e-10 && r.iterations <= 3, "{label}: residual {:e} in {}", r.residual, r.iterations);
@@ -319,7 +319,24 @@ fn spot_flows_without_inversions() {
     let a = procrustes_align(f.positions(), &p, &vec![1.0; p.len()]);
     let (n0, n1) = (geometry::face_normals(&m, &p).unwrap(), geometry::face_normals(&m, &a).unwrap());
     let flipped = n0.iter().zip(&n1).filter(|(x, y)| x[0] * y[0] + x[1] * y[1] + x[2] * y[2] <= 0.0).count();
-    println!("faces with normal turned > 90° vs input: {flipped}");
+    println!("faces with normal turned > 90° vs input (large turns are legitimate): {flipped}");
+    // an inverted triangle folds against its neighbours: count edges whose two faces point
+    // against each other, before and after
+    let folds = |q: &[[f64; 3]]| {
+        let n = geometry::face_normals(&m, q).unwrap();
+        (0..m.n_edges())
+            .filter(|&e| {
+                let f = m.edge_faces(e);
+                f.len() == 2 && {
+                    let (a, b) = (n[f[0] as usize], n[f[1] as usize]);
+                    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0
+                }
+            })
+            .count()
+    };
+    let (f0, f1) = (folds(&p), folds(f.positions()));
+    println!("folded edges: input {f0}, after 3 steps {f1}");
+    assert!(f1 <= f0, "new folds appeared: {f0} → {f1}");
 }
 
 #[test]
@@ -345,7 +362,8 @@ fn unsupported_meshes_get_clear_errors() {
     assert!(e.to_string().contains("2 connected components"), "{e}");
 
     let (m, mut p) = icosphere(1);
-    p[0] = p[1];
+    let f0 = m.faces()[0];
+    p[f0[0] as usize] = p[f0[1] as usize];
     let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("degenerate refused");
     assert!(matches!(e, ConformalError::DegenerateInput { .. }), "{e}");
 }

@@ -4,6 +4,7 @@
 pub use decflow_curves as curves;
 pub use decflow_dec as dec;
 pub use decflow_flows as flows;
+pub use decflow_conformal as conformal;
 
 pub mod bench;
 pub mod shapes;

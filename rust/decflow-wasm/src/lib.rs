@@ -6,6 +6,7 @@
 //! `cli/wasm.mjs`) reads it with `takeLastPanic()` and throws an `Error` carrying it.
 
 mod bench;
+mod conformal;
 mod curves;
 mod dec;
 mod mesh;
@@ -13,6 +14,7 @@ mod panic;
 mod surface;
 
 pub use bench::*;
+pub use conformal::*;
 pub use curves::*;
 pub use dec::*;
 pub use mesh::*;
