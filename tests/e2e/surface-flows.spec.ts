@@ -103,3 +103,29 @@ test('a shared mesh with boundary flows without NaN (skips without ../shared)', 
     await expect(panel(page, i)).toHaveAttribute('data-state', 'idle');
   }
 });
+
+test('conformal flow beside cotan MCF on a bumpy sphere: W falls towards 4π and stays conformal', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('./#/surfaces?mesh=bumpy-blob-small&ops=cotan,conformal&t=1&tau=0.5');
+  await ready(page, 2);
+  await expect(panel(page, 1).locator('select')).toHaveValue('conformal');
+  const w0 = await metric(page, 1, 'willmore');
+  const ws = [w0];
+  for (let s = 1; s <= 3; s++) {
+    await page.click('#surface-step');
+    for (let i = 0; i < 2; i++) await expect(panel(page, i)).toHaveAttribute('data-steps', String(s), { timeout: 60_000 });
+    ws.push(await metric(page, 1, 'willmore'));
+  }
+  for (let s = 1; s < ws.length; s++) expect(ws[s]).toBeLessThan(ws[s - 1]);
+  expect(Math.abs(ws[3] - 4 * Math.PI) / (4 * Math.PI)).toBeLessThan(0.01);
+  // The conformal panel reaches the round sphere's W first (the seed's Figure 3 comparison).
+  expect(ws[3]).toBeLessThan(await metric(page, 0, 'willmore'));
+  const qc = await panel(page, 1).locator('[data-metric="qc_mean"]').getAttribute('data-value');
+  expect(Number(qc)).toBeLessThan(1.05);
+});
+
+test('a torus in the conformal panel gets a clear message, not a wrong result', async ({ page }) => {
+  await page.goto('./#/surfaces?mesh=torus&ops=conformal&t=1');
+  await expect(panel(page, 0)).toHaveAttribute('data-state', 'failed');
+  await expect(panel(page, 0).locator('.panel-status')).toContainText('genus');
+});

@@ -1,7 +1,8 @@
 // Messages between the Surfaces lab and its flow workers (one worker per panel).
 
 export interface FlowOptions {
-  laplacian: 'cotan' | 'umbrella' | 'scale-umbrella';
+  /** The implicit MCF Laplacian, or the conformal flow (Crane et al. 2013). */
+  laplacian: 'cotan' | 'umbrella' | 'scale-umbrella' | 'conformal';
   fixedLaplacian: boolean;
   normalize: 'none' | 'center' | 'volume' | 'area';
   fixBoundary: boolean;
@@ -14,6 +15,9 @@ export interface FlowReport {
   volume: number;
   area: number;
   willmore: number;
+  qc_mean?: number;
+  qc_max?: number;
+  eigen_residual?: number;
   solver?: string;
   cg_iterations?: number;
   symbolic_reused?: boolean;
@@ -23,9 +27,9 @@ export interface FlowReport {
 
 export type ToWorker =
   | { type: 'init'; positions: Float64Array; faces: Uint32Array; options: FlowOptions }
-  | { type: 'run'; tOverH2: number; steps: number; colorMap: ColorField };
+  | { type: 'run'; tOverH2: number; tau: number; steps: number; colorMap: ColorField };
 
-export type ColorField = 'none' | 'mean-curvature' | 'displacement';
+export type ColorField = 'none' | 'mean-curvature' | 'displacement' | 'distortion';
 
 export type FromWorker =
   | { type: 'ready'; report: FlowReport; field?: Float32Array }

@@ -1,12 +1,14 @@
 // A flow worker: owns one SurfaceFlow (kernels wasm) so stepping never blocks the page. Steps are
 // streamed back one by one (positions as transferable Float32Arrays). Cancelling = the page
 // terminates this worker and starts a fresh one from the last state it received.
-import init, { SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
+import init, { ConformalSurfaceFlow, SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 import type { ColorField, FlowReport, FromWorker, ToWorker } from './surface-flow-protocol';
 
 const ready = init({ module_or_path: wasmUrl });
-let flow: SurfaceFlow | undefined;
+let flow: SurfaceFlow | ConformalSurfaceFlow | undefined;
+let faces: Uint32Array = new Uint32Array(0);
+let input: Float64Array = new Float64Array(0);
 let h2 = 1;
 /** The operator's time unit: h² for cotan and scale-dependent umbrella, 1 for the umbrella. */
 let unit = 1;
@@ -17,9 +19,22 @@ function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
+/** Per-vertex values for the colour map (face distortion is averaged onto the vertices). */
 function field(kind: ColorField): Float32Array | undefined {
   if (!flow || kind === 'none') return undefined;
-  return new Float32Array(kind === 'mean-curvature' ? flow.meanCurvature() : flow.displacement());
+  if (kind === 'mean-curvature') return new Float32Array(flow.meanCurvature());
+  if (flow instanceof SurfaceFlow) return new Float32Array(kind === 'displacement' ? flow.displacement() : flow.meanCurvature());
+  const p = flow.positions();
+  const out = new Float32Array(p.length / 3);
+  if (kind === 'displacement') {
+    for (let i = 0; i < out.length; i++) out[i] = Math.hypot(p[3 * i] - input[3 * i], p[3 * i + 1] - input[3 * i + 1], p[3 * i + 2] - input[3 * i + 2]);
+    return out;
+  }
+  const qc = flow.faceDistortion();
+  const count = new Float32Array(out.length);
+  for (let f = 0; f < qc.length; f++) for (let c = 0; c < 3; c++) (out[faces[3 * f + c]] += qc[f]), (count[faces[3 * f + c]] += 1);
+  for (let i = 0; i < out.length; i++) out[i] = count[i] ? out[i] / count[i] - 1 : 0;
+  return out;
 }
 
 self.onmessage = async (ev: MessageEvent<ToWorker>) => {
@@ -29,9 +44,15 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     if (m.type === 'init') {
       flow?.free();
       const o = m.options;
-      flow = new SurfaceFlow(m.positions, m.faces, o.laplacian, o.fixedLaplacian, o.normalize, o.fixBoundary, o.solver);
-      h2 = flow.h2();
-      unit = flow.timeUnit();
+      faces = m.faces;
+      input = m.positions;
+      if (o.laplacian === 'conformal') {
+        flow = new ConformalSurfaceFlow(m.positions, m.faces);
+      } else {
+        flow = new SurfaceFlow(m.positions, m.faces, o.laplacian, o.fixedLaplacian, o.normalize, o.fixBoundary, o.solver);
+        h2 = flow.h2();
+        unit = flow.timeUnit();
+      }
       post({ type: 'ready', report: { ...(JSON.parse(flow.state()) as FlowReport), h2 } });
     } else if (m.type === 'run') {
       if (!flow) throw new Error('no mesh loaded');
@@ -39,7 +60,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
         const t0 = performance.now();
         let report: FlowReport;
         try {
-          report = JSON.parse(flow.step(m.tOverH2 * unit)) as FlowReport;
+          report = JSON.parse(flow instanceof SurfaceFlow ? flow.step(m.tOverH2 * unit) : flow.step(m.tau)) as FlowReport;
         } catch (e) {
           post({ type: 'error', message: message(e), step: i });
           return;

@@ -415,14 +415,13 @@ impl ConformalFlow {
         mark(Phase::Assemble);
 
         // 3. factor K = E + σM_V, σ = ε·mean(diag E)/mean(A) (flows-spec §4.2)
-        let (mut dsum, mut asum, mut cnt) = (0.0, 0.0, 0usize);
+        let (mut dsum, mut asum) = (0.0, 0.0);
         {
             let vals = self.k.values();
             for i in 0..n {
                 if self.referenced[i] {
                     dsum += self.diag_pos[i].iter().map(|&p| vals[p]).sum::<f64>() / 4.0;
                     asum += self.area[i];
-                    cnt += 1;
                 }
             }
         }
@@ -446,7 +445,6 @@ impl ConformalFlow {
             }
         }
         let symbolic_reused = self.eig.stats().analyses == analysed_before;
-        let _ = cnt;
         mark(Phase::Factor);
 
         // 4. inverse iteration (flows-spec §4.2)

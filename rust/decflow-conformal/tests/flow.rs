@@ -374,7 +374,7 @@ fn failed_step_keeps_the_mesh_and_suggests_a_smaller_step() {
     let opts = ConformalOptions { max_willmore_increase: 0.0, ..Default::default() };
     let mut f = ConformalFlow::new(m.clone(), p.clone(), opts).unwrap();
     // W must not grow at all: −τ turns the flow uphill
-    let e = f.step(-0.5).err().expect("uphill step refused");
+    let e = f.step(-0.5).expect_err("uphill step refused");
     assert!(matches!(e, ConformalError::StepFailed { failure: StepFailure::WillmoreIncrease { .. }, .. }), "{e}");
     assert!(e.to_string().contains("smaller step"), "{e}");
     assert_eq!(f.positions(), &p[..]);

@@ -67,13 +67,17 @@ impl ConformalSurfaceFlow {
                 last = t;
             })
             .map_err(err)?;
-        Ok(report_json(&r, phases))
+        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions()).unwrap_or(f64::NAN);
+        let mut v: Value = serde_json::from_str(&report_json(&r, phases)).expect("own JSON");
+        v["volume"] = json!(volume);
+        Ok(v.to_string())
     }
 
     /// The current state as JSON (`step`, `willmore`, `area`).
     pub fn state(&self) -> String {
+        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions()).unwrap_or(f64::NAN);
         json!({"step": self.inner.steps(), "willmore": self.inner.willmore(), "area": self.inner.target_area(),
-            "qc_mean": 1.0, "qc_max": 1.0})
+            "volume": volume, "qc_mean": 1.0, "qc_max": 1.0})
         .to_string()
     }
 

@@ -4,6 +4,7 @@ import { guard, type Kernels, type Mesh, type MeshData } from '../../wasm/kernel
 export const EXAMPLES: Record<string, { label: string; make: (k: Kernels) => MeshData }> = {
   'noisy-sphere': { label: 'noisy sphere (2.6k V)', make: (k) => k.exampleSurface('noisy-sphere', 4) },
   'noisy-torus': { label: 'noisy torus (2k V)', make: (k) => k.exampleSurface('noisy-torus', 3) },
+  'bumpy-blob-small': { label: 'bumpy blob (2.6k V)', make: (k) => k.exampleSurface('bumpy-blob', 4) },
   'bumpy-blob': { label: 'bumpy blob (10k V)', make: (k) => k.exampleSurface('bumpy-blob', 5) },
   'noisy-sphere-41k': { label: 'noisy sphere (41k V)', make: (k) => k.exampleSurface('noisy-sphere', 6) },
   'noisy-sphere-164k': { label: 'noisy sphere (164k V)', make: (k) => k.exampleSurface('noisy-sphere', 7) },

@@ -10,6 +10,7 @@ export const OPERATORS: Record<FlowOptions['laplacian'], string> = {
   cotan: 'cotan (curvature flow)',
   umbrella: 'umbrella',
   'scale-umbrella': 'scale-dependent umbrella',
+  conformal: 'conformal (spin transformations)',
 };
 
 export interface PanelMesh {
@@ -33,6 +34,7 @@ export class FlowPanel {
   viewport?: MeshViewport;
   report?: FlowReport;
   private field?: Float32Array;
+  private colorKind: ColorField = 'none';
   private pending?: { resolve: () => void; onStep?: () => void };
 
   constructor(parent: HTMLElement, readonly index: number, operator: FlowOptions['laplacian'], onOperator: () => void) {
@@ -90,9 +92,10 @@ export class FlowPanel {
   }
 
   /** Run `steps` steps; resolves after the last one (or an error). */
-  run(tOverH2: number, steps: number, colorMap: ColorField, onStep?: () => void): Promise<void> {
+  run(tOverH2: number, tau: number, steps: number, colorMap: ColorField, onStep?: () => void): Promise<void> {
     if (!this.worker || this.root.dataset.state === 'failed') return Promise.resolve();
     this.setState('running', '');
+    this.colorKind = colorMap;
     const busy = setTimeout(() => this.root.classList.add('busy'), 200);
     return new Promise<void>((resolve) => {
       this.pending = {
@@ -103,7 +106,7 @@ export class FlowPanel {
         },
         onStep,
       };
-      const msg: ToWorker = { type: 'run', tOverH2, steps, colorMap };
+      const msg: ToWorker = { type: 'run', tOverH2, tau, steps, colorMap };
       this.worker!.postMessage(msg);
     });
   }
@@ -132,7 +135,7 @@ export class FlowPanel {
       this.report = { ...m.report, step: prev + 1 };
       this.current = { positions: m.positions, faces: this.current!.faces };
       this.field = m.field;
-      this.draw(this.current.positions, this.field);
+      this.draw(this.current.positions, this.field, this.colorKind);
       this.plots.push(this.report.step, this.report as unknown as Record<string, number>);
       this.showNumbers();
       this.root.dataset.steps = String(this.report.step);
@@ -163,7 +166,7 @@ export class FlowPanel {
   /** Redraw this panel's mesh (positions float64, optional per-vertex scalar field). */
   draw(positions: Float64Array, field: Float32Array | undefined, kind: ColorField = 'none'): void {
     if (!this.viewport) return;
-    const colors = field ? colorize(field, kind === 'displacement' ? 'sequential' : 'diverging') : new Float32Array(0);
+    const colors = field ? colorize(field, kind === 'mean-curvature' ? 'diverging' : 'sequential') : new Float32Array(0);
     this.viewport.viewer.update(new Float32Array(positions), colors.length ? colors : baseColors(positions.length / 3));
     this.viewport.redraw();
   }
@@ -180,6 +183,7 @@ export class FlowPanel {
       ['volume', 'volume', fmt(r.volume)],
       ['area', 'area', fmt(r.area)],
       ['willmore', 'W', fmt(r.willmore)],
+      ...(r.qc_mean !== undefined ? ([['qc_mean', 'QC mean/max', `${fmt(r.qc_mean, 4)}/${fmt(r.qc_max, 4)}`]] as [string, string, string][]) : []),
       ['solver', 'solver', r.solver ? `${r.solver}${r.solver === 'cg' ? ` (${r.cg_iterations} it)` : r.symbolic_reused ? ' (reused)' : ''}` : '—'],
       ['seconds', 'time', r.seconds === undefined ? '—' : `${(r.seconds * 1000).toFixed(0)} ms`],
     ];

@@ -130,11 +130,12 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: Sur
   const fixed = el('input', { type: 'checkbox', checked: s.fixedLaplacian, id: 'surface-fixed' });
   const fixbd = el('input', { type: 'checkbox', checked: s.fixBoundary, id: 'surface-fixbd' });
   const color = el('select', { id: 'surface-color' }, 'colour map');
-  for (const [v, t] of [['none', 'none'], ['mean-curvature', 'mean curvature'], ['displacement', 'displacement']]) color.append(new Option(t, v));
+  for (const [v, t] of [['none', 'none'], ['mean-curvature', 'mean curvature'], ['displacement', 'displacement'], ['distortion', 'QC distortion (conformal)']]) color.append(new Option(t, v));
   color.value = s.colorMap;
   const wire = el('input', { type: 'checkbox', checked: s.wireframe, id: 'surface-wire' });
   const controls = el('div', { className: 'toolbar flow-controls' });
-  controls.append(play, step, reset, cancel, labeled('t / h²', tInput), labeled('panels', count), labeled('normalise', norm),
+  const tauInput = el('input', { type: 'number', min: '0.01', max: '0.99', step: '0.05', value: String(s.tau), id: 'surface-tau' }, 'conformal step τ');
+  controls.append(play, step, reset, cancel, labeled('t / h²', tInput), labeled('τ (conformal)', tauInput), labeled('panels', count), labeled('normalise', norm),
     labeled('fixed L', fixed), labeled('fix boundary', fixbd), labeled('colour', color), labeled('wireframe', wire));
 
   const panelsHost = el('div', { className: 'panels' });
@@ -283,7 +284,7 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: Sur
   };
 
   // Stepping: all panels in lockstep.
-  const stepAll = () => Promise.all(panels.map((p) => p.run(s.tOverH2, 1, s.colorMap)));
+  const stepAll = () => Promise.all(panels.map((p) => p.run(s.tOverH2, s.tau, 1, s.colorMap)));
   function stop() {
     const was = state.playing;
     state.playing = false;
@@ -324,6 +325,12 @@ export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: Sur
     stop();
     if (state.mesh) panels.forEach((p) => void p.load(p.current ?? state.mesh!, options(), true));
   };
+  tauInput.addEventListener('change', () => {
+    const v = Number(tauInput.value);
+    if (Number.isFinite(v) && v > 0 && v < 1) s.tau = v;
+    else tauInput.value = String(s.tau);
+    saveUrl();
+  });
   tInput.addEventListener('change', () => {
     const v = Number(tInput.value);
     if (Number.isFinite(v) && v > 0) s.tOverH2 = v;

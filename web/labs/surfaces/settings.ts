@@ -6,6 +6,8 @@ export interface SurfaceSettings {
   mesh: string;
   operators: FlowOptions['laplacian'][];
   tOverH2: number;
+  /** Conformal flow step τ in curvature space, in (0, 1). */
+  tau: number;
   normalize: FlowOptions['normalize'];
   fixedLaplacian: boolean;
   fixBoundary: boolean;
@@ -18,6 +20,7 @@ export const DEFAULTS: SurfaceSettings = {
   mesh: 'noisy-sphere',
   operators: ['umbrella', 'scale-umbrella', 'cotan'],
   tOverH2: 1,
+  tau: 0.5,
   normalize: 'volume',
   fixedLaplacian: false,
   fixBoundary: false,
@@ -26,19 +29,21 @@ export const DEFAULTS: SurfaceSettings = {
   wireframe: false,
 };
 
-const LAPS = ['cotan', 'umbrella', 'scale-umbrella'] as const;
+const LAPS = ['cotan', 'umbrella', 'scale-umbrella', 'conformal'] as const;
 const NORMS = ['none', 'center', 'volume', 'area'] as const;
 const SOLVERS = ['auto', 'direct', 'cg'] as const;
-const COLORS = ['none', 'mean-curvature', 'displacement'] as const;
+const COLORS = ['none', 'mean-curvature', 'displacement', 'distortion'] as const;
 const pick = <T extends string>(v: string | null, allowed: readonly T[], d: T): T => (v && (allowed as readonly string[]).includes(v) ? (v as T) : d);
 
 export function settingsFromParams(p: URLSearchParams): SurfaceSettings {
   const ops = (p.get('ops') ?? '').split(',').filter((o) => (LAPS as readonly string[]).includes(o)) as FlowOptions['laplacian'][];
   const t = Number(p.get('t'));
+  const tau = Number(p.get('tau'));
   return {
     mesh: p.get('mesh') || DEFAULTS.mesh,
     operators: ops.length >= 1 && ops.length <= 3 ? ops : DEFAULTS.operators,
     tOverH2: Number.isFinite(t) && t > 0 ? t : DEFAULTS.tOverH2,
+    tau: Number.isFinite(tau) && tau > 0 && tau < 1 ? tau : DEFAULTS.tau,
     normalize: pick(p.get('norm'), NORMS, DEFAULTS.normalize),
     fixedLaplacian: p.get('fixed') === '1',
     fixBoundary: p.get('fixbd') === '1',
@@ -53,6 +58,7 @@ export function settingsToParams(s: SurfaceSettings): URLSearchParams {
   p.set('mesh', s.mesh);
   p.set('ops', s.operators.join(','));
   p.set('t', String(s.tOverH2));
+  if (s.operators.includes('conformal') || s.tau !== DEFAULTS.tau) p.set('tau', String(s.tau));
   if (s.normalize !== DEFAULTS.normalize) p.set('norm', s.normalize);
   if (s.fixedLaplacian) p.set('fixed', '1');
   if (s.fixBoundary) p.set('fixbd', '1');
