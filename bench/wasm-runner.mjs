@@ -14,12 +14,15 @@ for (const name of k.benchCases().filter((n) => n.includes(filter))) {
   const c = guard(k, name, () => new k.BenchCase(name));
   const checksum = c.run(); // warm-up, not timed
   const times = [];
+  const phases = {};
   for (let i = 0; i < reps; i++) {
     const t = performance.now();
-    c.run();
+    const r = JSON.parse(c.runMarked());
     times.push(performance.now() - t);
+    for (const [k, v] of Object.entries(r.phases_ms)) (phases[k] ??= []).push(v);
   }
   times.sort((a, b) => a - b);
   c.free();
-  console.log(JSON.stringify({ name, reps, median_ms: times[reps >> 1], min_ms: times[0], checksum }));
+  const phases_ms = Object.fromEntries(Object.entries(phases).map(([k, v]) => [k, v.sort((a, b) => a - b)[v.length >> 1]]));
+  console.log(JSON.stringify({ name, reps, median_ms: times[reps >> 1], min_ms: times[0], checksum, phases_ms }));
 }

@@ -56,6 +56,12 @@ console.log(`\nmachine: ${cpus()[0]?.model ?? 'unknown cpu'} × ${cpus().length}
 console.log(line(head));
 console.log('|' + widths.map((w) => '-'.repeat(w + 2)).join('|') + '|');
 for (const r of rows) console.log(line(r));
+// Phase breakdowns (median ms per phase) for the cases that mark phases.
+for (const n of native.filter((x) => x.phases_ms && Object.keys(x.phases_ms).length)) {
+  const w = wasm.find((x) => x.name === n.name);
+  console.log(`\nphases of "${n.name}" (median ms): ` + Object.keys(n.phases_ms)
+    .map((k) => `${k} ${n.phases_ms[k].toFixed(1)} / ${w?.phases_ms?.[k]?.toFixed(1) ?? '—'}`).join(', ') + '  (native / wasm)');
+}
 const checks = native.filter((n) => { const w = wasm.find((x) => x.name === n.name); return w && Math.abs(w.checksum - n.checksum) > 1e-9 * (1 + Math.abs(n.checksum)); });
 if (checks.length) {
   console.error(`checksum mismatch between native and wasm: ${checks.map((c) => c.name).join(', ')}`);

@@ -11,16 +11,30 @@ fn main() {
     for case in decflow_kernels::bench::CASES.iter().filter(|c| c.name.contains(&filter)) {
         let mut b = (case.setup)();
         let warm = b.run(); // warm-up iteration, not timed
+        let mut phases: std::collections::BTreeMap<&'static str, Vec<f64>> = Default::default();
         let mut times: Vec<f64> = (0..reps)
             .map(|_| {
                 let t = Instant::now();
-                std::hint::black_box(b.run());
+                let mut last = t;
+                std::hint::black_box(b.run_marked(&mut |name| {
+                    let now = Instant::now();
+                    phases.entry(name).or_default().push((now - last).as_secs_f64() * 1e3);
+                    last = now;
+                }));
                 t.elapsed().as_secs_f64() * 1e3
             })
             .collect();
         times.sort_by(|a, b| a.total_cmp(b));
+        let phase_medians: serde_json::Map<String, serde_json::Value> = phases
+            .into_iter()
+            .map(|(k, mut v)| {
+                v.sort_by(|a, b| a.total_cmp(b));
+                (k.to_string(), serde_json::json!(v[v.len() / 2]))
+            })
+            .collect();
         let line = serde_json::json!({
             "name": case.name, "reps": reps, "median_ms": times[reps / 2], "min_ms": times[0], "checksum": warm,
+            "phases_ms": phase_medians,
         });
         println!("{line}");
     }

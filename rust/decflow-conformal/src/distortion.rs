@@ -96,3 +96,28 @@ pub fn mean_max(v: &[f64]) -> (f64, f64) {
     let m = v.iter().cloned().fold(0.0f64, f64::max);
     (s / v.len() as f64, m)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn qc_of_known_maps() {
+        let t = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.3, 0.8, 0.0]];
+        // similarity (rotation about z, scale 2, shift, then tilted into another plane): 1
+        let sim = |p: [f64; 3]| [2.0 * (0.6 * p[0] - 0.8 * p[1]) + 1.0, 0.0, 2.0 * (0.8 * p[0] + 0.6 * p[1]) - 3.0];
+        let q = triangle_qc(t, [sim(t[0]), sim(t[1]), sim(t[2])]);
+        assert!((q - 1.0).abs() < 1e-14, "{q}");
+        // stretch x by 3: ratio 3
+        let st = |p: [f64; 3]| [3.0 * p[0], p[1], 0.0];
+        let q = triangle_qc(t, [st(t[0]), st(t[1]), st(t[2])]);
+        assert!((q - 3.0).abs() < 1e-13, "{q}");
+        // degenerate target
+        assert!(triangle_qc(t, [t[0], t[1], [2.0, 0.0, 0.0]]).is_infinite());
+        // angles of an equilateral triangle
+        let e = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 3f64.sqrt() / 2.0, 0.0]];
+        for a in corner_angles(&e, [0, 1, 2]) {
+            assert!((a - std::f64::consts::FRAC_PI_3).abs() < 1e-14);
+        }
+    }
+}

@@ -57,7 +57,10 @@ pub struct EigenOptions {
     pub min_iterations: usize,
     /// Iteration (= solve) cap. Default 40.
     pub max_iterations: usize,
-    /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-11.
+    /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-10 (flows-spec §8
+    /// Flow 4 item 4). The iteration also stops (after `min_iterations`) when the residual
+    /// is below 100·`tolerance` and no longer halves per iteration: the rounding floor of
+    /// the factorisation (~2e-13 at 3k V, ~3e-12 at 41k V) has been reached.
     pub tolerance: f64,
 }
 
@@ -68,7 +71,7 @@ impl Default for EigenOptions {
             shift_epsilon: 1e-10,
             min_iterations: 3,
             max_iterations: 40,
-            tolerance: 1e-11,
+            tolerance: 1e-10,
         }
     }
 }
@@ -162,12 +165,18 @@ pub fn inverse_iteration(
             r2 += r * r;
             m2 += mx[p] * mx[p];
         }
+        let prev = residual;
         residual = (r2.sqrt() / m2.sqrt()) * residual_scale;
-        if it >= options.min_iterations && residual <= options.tolerance {
+        if it >= options.min_iterations && converged(residual, prev, options.tolerance) {
             break;
         }
     }
     Ok(EigenResult { lambda: x, eigenvalue: gamma, residual, iterations: it })
+}
+
+/// Stop test: below the tolerance, or stagnating below 100× the tolerance (rounding floor).
+fn converged(residual: f64, previous: f64, tolerance: f64) -> bool {
+    residual <= tolerance || (residual <= 100.0 * tolerance && residual > 0.5 * previous)
 }
 
 /// M-weighted inner product of two 4|V| vectors.
@@ -294,8 +303,9 @@ fn krylov(
                 m2 += ml * ml;
             }
         }
+        let prev = residual;
         residual = (r2.sqrt() / m2.sqrt()) * residual_scale;
-        if it >= options.min_iterations && residual <= options.tolerance {
+        if it >= options.min_iterations && converged(residual, prev, options.tolerance) {
             break;
         }
         if !grew || basis.len() >= KRYLOV_BASIS {

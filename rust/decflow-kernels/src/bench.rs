@@ -2,7 +2,7 @@
 //! time exactly the same code. Set-up is untimed; `run` is one timed iteration.
 
 use crate::curves::{presets, IsometricFlow, IsometricMode, Polygon, PositionFlow};
-use crate::{dec, flows};
+use crate::{conformal, dec, flows};
 use nalgebra::DVector;
 use nalgebra_sparse::{CooMatrix, CscMatrix};
 
@@ -10,6 +10,11 @@ use nalgebra_sparse::{CooMatrix, CscMatrix};
 pub trait Bench {
     /// One timed iteration. Returns a checksum so the optimiser cannot drop the work.
     fn run(&mut self) -> f64;
+    /// The same iteration, calling `mark(phase)` at the end of each phase so the harness can time
+    /// the phases with its own clock (the kernels read none). Cases without phases just run.
+    fn run_marked(&mut self, _mark: &mut dyn FnMut(&'static str)) -> f64 {
+        self.run()
+    }
 }
 
 /// A named case and its (untimed) set-up.
@@ -37,6 +42,8 @@ pub static CASES: &[Case] = &[
     Case { name: "mcf cotan first step 10k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(5)) },
     Case { name: "mcf cotan first step 41k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(6)) },
     Case { name: "mcf cotan first step 164k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(7)) },
+    Case { name: "conformal step bumpy blob 2.6k V tau=0.5", setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(4))) },
+    Case { name: "conformal step bumpy blob 41k V tau=0.5", setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(6))) },
     Case { name: "curve positions step 1k", setup: || Box::new(CurveStep::positions(1_000)) },
     Case { name: "curve positions step 10k", setup: || Box::new(CurveStep::positions(10_000)) },
     Case { name: "curve positions step 100k", setup: || Box::new(CurveStep::positions(100_000)) },
@@ -47,6 +54,18 @@ pub static CASES: &[Case] = &[
     Case { name: "curve isometric-closed step 10k", setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::ConstrainedClosed)) },
     Case { name: "curve isometric-closed step 100k", setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::ConstrainedClosed)) },
 ];
+
+/// One conformal flow step (flows-spec §4.3), reset to the input every few steps; phases marked.
+struct Conformal(conformal::bench::ConformalStepBench);
+
+impl Bench for Conformal {
+    fn run(&mut self) -> f64 {
+        self.0.run()
+    }
+    fn run_marked(&mut self, mark: &mut dyn FnMut(&'static str)) -> f64 {
+        self.0.run_with_marks(&mut |p| mark(p.name()))
+    }
+}
 
 /// One implicit MCF step (cotan, volume normalisation) on the noisy benchmark sphere of `level`,
 /// after an untimed first step, so later steps reuse the symbolic factorisation.

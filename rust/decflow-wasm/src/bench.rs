@@ -29,4 +29,17 @@ impl BenchCase {
     pub fn run(&mut self) -> f64 {
         self.inner.run()
     }
+
+    /// The same iteration with its phases timed by `performance.now()`: JSON `{"checksum", "phases_ms"}`.
+    #[wasm_bindgen(js_name = runMarked)]
+    pub fn run_marked(&mut self) -> String {
+        let mut phases = serde_json::Map::new();
+        let mut last = crate::conformal::now_ms();
+        let checksum = self.inner.run_marked(&mut |name| {
+            let t = crate::conformal::now_ms();
+            phases.insert(name.to_string(), serde_json::json!(t - last));
+            last = t;
+        });
+        serde_json::json!({"checksum": checksum, "phases_ms": phases}).to_string()
+    }
 }

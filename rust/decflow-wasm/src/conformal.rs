@@ -12,7 +12,7 @@ fn err(e: impl std::fmt::Display) -> JsError {
 }
 
 /// Milliseconds from the host's `performance.now()` (0 if there is none).
-fn now_ms() -> f64 {
+pub(crate) fn now_ms() -> f64 {
     let perf = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("performance")).unwrap_or(JsValue::UNDEFINED);
     js_sys::Reflect::get(&perf, &JsValue::from_str("now"))
         .ok()
