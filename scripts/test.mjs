@@ -27,7 +27,7 @@ function runTee(cmd, args, opts = {}) {
 }
 
 async function rustSuite() {
-  const { code, out } = await runTee('cargo', ['test', '--release', '--workspace', '--exclude', 'decflow-wasm',
+  const { code, out } = await runTee('cargo', ['test', '--release', '--no-fail-fast', '--workspace', '--exclude', 'decflow-wasm',
     '--exclude', 'decflow-render', '--color', 'never'], { cwd: RUST });
   let passed = 0, failed = 0;
   for (const m of out.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {

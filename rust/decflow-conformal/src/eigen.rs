@@ -21,8 +21,9 @@
 //! # Krylov acceleration ([`EigenMethod::Krylov`], the default)
 //! Plain inverse iteration converges like (γ₀/γ₄)^k (γ₄ the next quaternionic quadruple),
 //! which is slow when ρ is far from integrable (e.g. spot at τ = 0.5: W = 133, residual still
-//! 6e-4 after 40 iterations). [`smallest_eigenpair`] keeps every iterate instead: the basis
-//! v₀ = λ⁰, v_{k+1} = K⁻¹M v_k, M-orthonormalised (twice), and takes the Rayleigh–Ritz
+//! 6e-4 after 40 iterations). [`smallest_eigenpair`] first runs `min_iterations` plain
+//! inverse iterations (enough on smooth input); if those did not converge it keeps every
+//! further iterate: the basis v₀ = λ (the inverse-iteration result), v_{k+1} = K⁻¹M v_k, M-orthonormalised (twice), and takes the Rayleigh–Ritz
 //! vector of E in span(v₀ … v_k) (shift-invert Lanczos with full reorthogonalisation; one
 //! solve per iteration with the same factorisation; restarted from the Ritz vector every
 //! [`KRYLOV_BASIS`] vectors). Its iterate k is never worse than inverse iteration's, which
@@ -58,9 +59,7 @@ pub struct EigenOptions {
     /// Iteration (= solve) cap. Default 40.
     pub max_iterations: usize,
     /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-10 (flows-spec §8
-    /// Flow 4 item 4). The iteration also stops (after `min_iterations`) when the residual
-    /// is below 100·`tolerance` and no longer halves per iteration: the rounding floor of
-    /// the factorisation (~2e-13 at 3k V, ~3e-12 at 41k V) has been reached.
+    /// Flow 4 item 4; the rounding floor is ~2e-13 at 3k V and ~3e-12 at 41k V).
     pub tolerance: f64,
 }
 
@@ -174,9 +173,9 @@ pub fn inverse_iteration(
     Ok(EigenResult { lambda: x, eigenvalue: gamma, residual, iterations: it })
 }
 
-/// Stop test: below the tolerance, or stagnating below 100× the tolerance (rounding floor).
-fn converged(residual: f64, previous: f64, tolerance: f64) -> bool {
-    residual <= tolerance || (residual <= 100.0 * tolerance && residual > 0.5 * previous)
+/// Stop test: below the tolerance.
+fn converged(residual: f64, _previous: f64, tolerance: f64) -> bool {
+    residual <= tolerance
 }
 
 /// M-weighted inner product of two 4|V| vectors.
@@ -203,7 +202,23 @@ pub fn smallest_eigenpair(
 ) -> Result<EigenResult, SolveError> {
     match options.method {
         EigenMethod::Power => inverse_iteration(k, sigma, mass, solver, options, residual_scale),
-        EigenMethod::Krylov => krylov(k, sigma, mass, solver, options, residual_scale),
+        EigenMethod::Krylov => {
+            // plain inverse iteration for the first `min_iterations` (the spec's method,
+            // enough on smooth input); Krylov from its iterate only if that did not converge
+            let first = EigenOptions { max_iterations: options.min_iterations.max(1), ..*options };
+            let r = inverse_iteration(k, sigma, mass, solver, &first, residual_scale)?;
+            if r.residual <= options.tolerance || r.iterations >= options.max_iterations {
+                return Ok(r);
+            }
+            let rest = EigenOptions {
+                min_iterations: 1,
+                max_iterations: options.max_iterations - r.iterations,
+                ..*options
+            };
+            let mut s = krylov(k, sigma, mass, solver, &rest, residual_scale, r.lambda)?;
+            s.iterations += r.iterations;
+            Ok(s)
+        }
     }
 }
 
@@ -214,15 +229,11 @@ fn krylov(
     solver: &mut CholeskySolver,
     options: &EigenOptions,
     residual_scale: f64,
+    start: Vec<f64>,
 ) -> Result<EigenResult, SolveError> {
     let n = mass.len();
     let len = 4 * n;
     let max_it = options.max_iterations.max(options.min_iterations).max(1);
-    // start λ_i = (1, 0, 0, 0) (flows-spec §4.2)
-    let mut start = vec![0.0; len];
-    for i in 0..n {
-        start[4 * i] = 1.0;
-    }
     let mut basis: Vec<Vec<f64>> = Vec::new();
     let mut kbasis: Vec<Vec<f64>> = Vec::new();
     let mut lambda = start.clone();

@@ -157,6 +157,7 @@ fn rho_zero_returns_input_up_to_similarity() {
         let mut f = flow(&m, &p);
         let r = f.spin_transform(&vec![0.0; m.n_vertices()]).unwrap();
         let d = similarity_distance(f.positions(), &p);
+        println!("ρ = 0: residual {:.2e} after {} iterations, γ {:.2e}, distance {d:.2e}", r.eigen_residual, r.eigen_iterations, r.eigenvalue);
         assert!(d <= 1e-10, "ρ = 0 moved the mesh by {d:e} (relative)");
         assert!(r.qc_max - 1.0 < 1e-9, "qc_max {}", r.qc_max);
         assert!((r.willmore - r.willmore_before).abs() <= 1e-9 * r.willmore);

@@ -1,0 +1,54 @@
+// decflow conformal through the CLI: W falls monotonically towards 4π on a bumpy sphere with small
+// conformal distortion, phases are timed, and a torus is refused with the reason.
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { loadKernels } from '../../cli/wasm.mjs';
+import { decflow, decflowJson } from './helpers';
+
+const dir = mkdtempSync(join(tmpdir(), 'decflow-conformal-'));
+const obj = (p: Float64Array, f: Uint32Array) => {
+  let s = '';
+  for (let i = 0; i < p.length; i += 3) s += `v ${p[i]} ${p[i + 1]} ${p[i + 2]}\n`;
+  for (let i = 0; i < f.length; i += 3) s += `f ${f[i] + 1} ${f[i + 1] + 1} ${f[i + 2] + 1}\n`;
+  return s;
+};
+let blob = '';
+let torus = '';
+
+beforeAll(async () => {
+  const k = await loadKernels();
+  const b = k.exampleSurface('bumpy-blob', 4);
+  blob = join(dir, 'blob.obj');
+  writeFileSync(blob, obj(b.positions, b.faces));
+  b.free();
+  const t = k.torusMesh(1, 0.4, 32, 16);
+  torus = join(dir, 'torus.obj');
+  writeFileSync(torus, obj(t.positions, t.faces));
+  t.free();
+});
+
+describe('decflow conformal', () => {
+  it('W decreases to ≈ 4π in a few large steps, with the triangulation kept nearly conformal', () => {
+    const res = decflowJson('conformal', blob, '--step', '0.5', '--steps', '3');
+    const w = res.steps.map((s: { willmore: number }) => s.willmore);
+    expect(res.steps.map((s: { step: number }) => s.step)).toEqual([0, 1, 2, 3]);
+    for (let i = 1; i < w.length; i++) expect(w[i]).toBeLessThan(w[i - 1]);
+    expect(Math.abs(w[3] - 4 * Math.PI) / (4 * Math.PI)).toBeLessThan(0.01);
+    for (const s of res.steps.slice(1)) {
+      expect(s.eigen_residual).toBeLessThan(1e-6);
+      expect(s.qc_mean).toBeLessThan(1.05);
+      expect(s.seconds).toBeGreaterThan(0);
+    }
+    for (const phase of ['curvature', 'assemble', 'factor', 'eigen', 'edges', 'poisson', 'normalize']) {
+      expect(res.phase_seconds[phase]).toBeGreaterThanOrEqual(0);
+    }
+  });
+  it('refuses a torus (genus 1) with a clear message instead of a wrong result', () => {
+    const r = decflow('conformal', torus, '--step', '0.5');
+    expect(r.code).not.toBe(0);
+    expect(r.stderr).toContain('genus-0');
+    expect(r.stderr).toContain('genus 1');
+  });
+});
