@@ -1,5 +1,5 @@
 // File input for CLI commands: read a file or fail with a message that names it.
-import { readFileSync, statSync } from 'node:fs';
+import { readFileSync, statSync, writeFileSync } from 'node:fs';
 
 /** Same limit as the kernels' OBJ reader (decflow_dec::obj::MAX_BYTES), checked before reading. */
 export const MAX_INPUT_BYTES = 256 * 1024 * 1024;
@@ -41,5 +41,17 @@ export function readJson(path, what) {
     return JSON.parse(text);
   } catch (e) {
     throw new CliError(`${path}: not valid JSON (${e.message})`);
+  }
+}
+
+/** Write positions and triangles as OBJ at full precision (the kernels' writer); errors name the file. */
+export function writeObj(k, path, positions, faces) {
+  const m = k.Mesh.fromArrays(positions, faces);
+  try {
+    writeFileSync(path, m.toObj());
+  } catch (e) {
+    throw new CliError(`${path}: cannot write (${e.code ?? e.message})`);
+  } finally {
+    m.free();
   }
 }

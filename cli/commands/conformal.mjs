@@ -1,8 +1,7 @@
 // decflow conformal mesh.obj --step TAU --steps N [--out out.obj] [--json]: conformal curvature
 // flow (Crane, Pinkall, Schröder 2013; flows-spec §4) of a closed genus-0 surface.
-import { writeFileSync } from 'node:fs';
 import { parseArgs } from '../args.mjs';
-import { loadMesh } from '../io.mjs';
+import { loadMesh, writeObj } from '../io.mjs';
 import { CliError, guard, loadKernels } from '../wasm.mjs';
 
 export const HELP = `usage: decflow conformal mesh.obj --step TAU --steps N [--out out.obj] [--json]
@@ -47,11 +46,7 @@ export async function run(argv, { out }) {
       break;
     }
   }
-  if (flags.out) {
-    const m = k.Mesh.fromArrays(flow.positions(), faces);
-    writeFileSync(String(flags.out), m.toObj());
-    m.free();
-  }
+  if (flags.out) writeObj(k, String(flags.out), flow.positions(), faces);
   flow.free();
   const result = { step: tau, steps: reports, phase_seconds: phaseTotals, ...(failure ? { error: failure } : {}) };
   if (flags.json) out(JSON.stringify(result) + '\n');

@@ -1,8 +1,7 @@
 // decflow mcf mesh.obj --laplacian L --step T --steps N [...] --out out.obj [--json]: implicit mean
 // curvature flow (Desbrun et al. 1999; flows-spec §3), T in world units as in (M + tL)x = Mx₀.
-import { writeFileSync } from 'node:fs';
 import { parseArgs } from '../args.mjs';
-import { loadMesh } from '../io.mjs';
+import { loadMesh, writeObj } from '../io.mjs';
 import { CliError, guard, loadKernels } from '../wasm.mjs';
 
 export const HELP = `usage: decflow mcf mesh.obj --laplacian cotan|umbrella|scale-umbrella --step T --steps N
@@ -52,11 +51,7 @@ export async function run(argv, { out }) {
       break;
     }
   }
-  if (flags.out) {
-    const m = k.Mesh.fromArrays(flow.positions(), faces);
-    writeFileSync(String(flags.out), m.toObj());
-    m.free();
-  }
+  if (flags.out) writeObj(k, String(flags.out), flow.positions(), faces);
   const result = { laplacian, step: t, h2: s0.h2, steps: reports, ...(failure ? { error: failure } : {}) };
   flow.free();
   if (flags.json) out(JSON.stringify(result) + '\n');
