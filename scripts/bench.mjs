@@ -7,7 +7,8 @@ import { bootstrap } from './bootstrap.mjs';
 import { buildWasm } from './build-wasm.mjs';
 import { ROOT, RUST, log } from './lib.mjs';
 
-const passthrough = process.argv.slice(2);
+const references = process.argv.includes('--references');
+const passthrough = process.argv.slice(2).filter((a) => a !== '--references');
 
 function collect(cmd, args, opts) {
   return new Promise((ok, fail) => {
@@ -61,6 +62,32 @@ for (const n of native.filter((x) => x.phases_ms && Object.keys(x.phases_ms).len
   const w = wasm.find((x) => x.name === n.name);
   console.log(`\nphases of "${n.name}" (median ms): ` + Object.keys(n.phases_ms)
     .map((k) => `${k} ${n.phases_ms[k].toFixed(1)} / ${w?.phases_ms?.[k]?.toFixed(1) ?? '—'}`).join(', ') + '  (native / wasm)');
+}
+// `--references`: one MCF step of libigl + scipy (and CHOLMOD via scikit-sparse when installed) on
+// the same meshes, run now, in this process's machine, beside decflow's rows.
+if (references) {
+  const dir = join(ROOT, '.cache', 'bench-meshes');
+  await collect(process.execPath, [join(ROOT, 'bench', 'export-meshes.mjs'), dir], { cwd: ROOT });
+  const py = process.env.DECFLOW_REF_PYTHON ?? join(ROOT, '.cache', 'refenv', 'bin', 'python');
+  log(`reference runs (${py} bench/references.py): needs libigl + scipy (+ scikit-sparse) in that Python`);
+  const refs = parse(await collect(py, [join(ROOT, 'bench', 'references.py'), dir, '--reps', '5'], { cwd: ROOT }));
+  const size = { '10k': '10k', '41k': '41k', '164k': '164k' };
+  const ours = (mesh, ratio) => {
+    const name = ratio === 1 ? `mcf cotan step ${size[mesh]} V t=h² (auto: pcg)` : `mcf cotan step ${size[mesh]} V t=100h² (direct, symbolic reused)`;
+    return [native.find((x) => x.name === name), wasm.find((x) => x.name === name)];
+  };
+  const rh = ['mesh', 't', 'reference', 'reference median', 'decflow native', 'decflow wasm', 'wasm/reference', 'native/reference'];
+  const rr = refs.map((r) => {
+    const [n, w] = ours(r.mesh, r.t_over_h2);
+    return [r.mesh, `${r.t_over_h2}h²`, r.solver, fmt(r.median_ms), fmt(n?.median_ms), fmt(w?.median_ms),
+      w ? (w.median_ms / r.median_ms).toFixed(2) : '—', n ? (n.median_ms / r.median_ms).toFixed(2) : '—'];
+  });
+  const rw = rh.map((h, i) => Math.max(h.length, ...rr.map((r) => r[i].length)));
+  const rl = (r) => '| ' + r.map((c, i) => c.padEnd(rw[i])).join(' | ') + ' |';
+  console.log('\nreference implicit MCF step (same meshes, this run):');
+  console.log(rl(rh));
+  console.log('|' + rw.map((w) => '-'.repeat(w + 2)).join('|') + '|');
+  for (const r of rr) console.log(rl(r));
 }
 const checks = native.filter((n) => { const w = wasm.find((x) => x.name === n.name); return w && Math.abs(w.checksum - n.checksum) > 1e-9 * (1 + Math.abs(n.checksum)); });
 if (checks.length) {

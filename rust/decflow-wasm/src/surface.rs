@@ -130,3 +130,14 @@ pub fn example_surface(name: &str, resolution: u32) -> Result<MeshData, JsError>
     let (mesh, p) = ex.generate(resolution);
     Ok(MeshData::from_parts(&p, mesh.faces()))
 }
+
+/// The noisy benchmark sphere of `level` (icosphere, radial noise ±0.3h, seed 1: solvers.md's
+/// workload), so reference tools can time exactly the meshes decflow's benchmark uses.
+#[wasm_bindgen(js_name = benchmarkSphere)]
+pub fn benchmark_sphere(level: u32) -> Result<MeshData, JsError> {
+    if level > 8 {
+        return Err(JsError::new("benchmarkSphere: level must be at most 8"));
+    }
+    let (mesh, p) = decflow_kernels::flows::examples::benchmark_sphere(level);
+    Ok(MeshData::from_parts(&p, mesh.faces()))
+}
