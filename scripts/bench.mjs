@@ -5,7 +5,7 @@ import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { bootstrap } from './bootstrap.mjs';
 import { buildWasm } from './build-wasm.mjs';
-import { ROOT, RUST, log } from './lib.mjs';
+import { ROOT, RUST, capture, log, must, run } from './lib.mjs';
 
 const references = process.argv.includes('--references');
 const passthrough = process.argv.slice(2).filter((a) => a !== '--references');
@@ -19,6 +19,31 @@ function collect(cmd, args, opts) {
   });
 }
 const parse = (out) => out.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l));
+
+/**
+ * The Python for the reference runs: a venv in .cache/refenv with libigl, scipy and (when it builds)
+ * scikit-sparse 0.4.16 against Debian's SuiteSparse (0.5 needs a newer SuiteSparse than Debian 12's).
+ * Installed once; later runs only check.
+ */
+async function referenceEnv() {
+  const env = join(ROOT, '.cache', 'refenv');
+  const py = join(env, 'bin', 'python');
+  const has = (mod) => capture(py, ['-c', `import ${mod}`]) !== null;
+  if (!has('igl')) {
+    log('setting up the reference Python (libigl, scipy) in .cache/refenv');
+    await must('python3', ['-m', 'venv', env]);
+    await must(join(env, 'bin', 'pip'), ['install', '-q', 'libigl', 'scipy', 'numpy']);
+  }
+  if (!has('sksparse.cholmod')) {
+    log('trying scikit-sparse 0.4.16 (CHOLMOD) against Debian libsuitesparse-dev');
+    const apt = { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } };
+    if ((await run('apt-get', ['install', '-y', '-q', 'libsuitesparse-dev'], apt)) !== 0 ||
+        (await run(join(env, 'bin', 'pip'), ['install', '-q', 'scikit-sparse==0.4.16'])) !== 0) {
+      log('scikit-sparse did not install: the CHOLMOD rows are left out');
+    }
+  }
+  return py;
+}
 
 await bootstrap();
 await buildWasm({ only: 'decflow-wasm' });
@@ -68,8 +93,8 @@ for (const n of native.filter((x) => x.phases_ms && Object.keys(x.phases_ms).len
 if (references) {
   const dir = join(ROOT, '.cache', 'bench-meshes');
   await collect(process.execPath, [join(ROOT, 'bench', 'export-meshes.mjs'), dir], { cwd: ROOT });
-  const py = process.env.DECFLOW_REF_PYTHON ?? join(ROOT, '.cache', 'refenv', 'bin', 'python');
-  log(`reference runs (${py} bench/references.py): needs libigl + scipy (+ scikit-sparse) in that Python`);
+  const py = process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv());
+  log(`reference runs (${py} bench/references.py)`);
   const refs = parse(await collect(py, [join(ROOT, 'bench', 'references.py'), dir, '--reps', '5'], { cwd: ROOT }));
   const size = { '10k': '10k', '41k': '41k', '164k': '164k' };
   const ours = (mesh, ratio) => {
