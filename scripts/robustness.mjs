@@ -17,12 +17,22 @@ function stream(name, chunks) {
   closeSync(fd);
   return file(name);
 }
-const grid = (n) => {
-  // n×n vertex grid with 2(n−1)² triangles: a valid, large OBJ.
+/** An n×n vertex grid with 2(n−1)² triangles (a valid, large OBJ), then `pads` MB of comments. */
+function* gridObj(n, pads) {
   let v = '';
   for (let i = 0; i < n; i++) for (let j = 0; j < n; j++) v += `v ${i / n} ${j / n} ${Math.sin(i * j) * 0.01}\n`;
-  return v;
-};
+  yield v;
+  for (let i = 0; i < n - 1; i++) {
+    let f = '';
+    for (let j = 0; j < n - 1; j++) {
+      const a = i * n + j + 1;
+      f += `f ${a} ${a + n} ${a + 1}\nf ${a + 1} ${a + n} ${a + n + 1}\n`;
+    }
+    yield f;
+  }
+  const pad = `# ${'x'.repeat(1000)}\n`.repeat(1000);
+  for (let i = 0; i < pads; i++) yield pad;
+}
 
 const cases = [
   ['empty file (0 bytes)', () => (writeFileSync(file('empty.obj'), ''), file('empty.obj'))],
@@ -66,32 +76,8 @@ const cases = [
     const chunk = 'f 1 2 3\n'.repeat(100000);
     for (let i = 0; i < 100; i++) yield chunk;
   })],
-  ['valid 2.2 M-face grid (1.1 M vertices, ~70 MB)', () => stream('grid.obj', function* () {
-    const n = 1050;
-    yield grid(n);
-    for (let i = 0; i < n - 1; i++) {
-      let s = '';
-      for (let j = 0; j < n - 1; j++) {
-        const a = i * n + j + 1;
-        s += `f ${a} ${a + n} ${a + 1}\nf ${a + 1} ${a + n} ${a + n + 1}\n`;
-      }
-      yield s;
-    }
-  })],
-  ['200 MB file (1.5 M vertices, 3 M faces, padded with comments)', () => stream('200mb.obj', function* () {
-    const n = 1225;
-    yield grid(n);
-    for (let i = 0; i < n - 1; i++) {
-      let s = '';
-      for (let j = 0; j < n - 1; j++) {
-        const a = i * n + j + 1;
-        s += `f ${a} ${a + n} ${a + 1}\nf ${a + 1} ${a + n} ${a + n + 1}\n`;
-      }
-      yield s;
-    }
-    const pad = `# ${'x'.repeat(1000)}\n`.repeat(1000);
-    for (let i = 0; i < 48; i++) yield pad;
-  })],
+  ['valid 2.2 M-face grid (1.1 M vertices, ~70 MB)', () => stream('grid.obj', () => gridObj(1050, 0))],
+  ['200 MB file (1.5 M vertices, 3 M faces, padded with comments)', () => stream('200mb.obj', () => gridObj(1225, 48))],
   ['300 MB file (over the limit)', () => stream('300mb.obj', function* () {
     yield 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n';
     const pad = `# ${'x'.repeat(1 << 20)}\n`;
