@@ -49,16 +49,6 @@ pub fn icosphere(level: u32) -> Result<MeshData, JsError> {
     Ok(MeshData::from_parts(&p, &f))
 }
 
-/// The bumpy blob of `shapes::bumpy_sphere` (level ≤ 8).
-#[wasm_bindgen(js_name = bumpySphere)]
-pub fn bumpy_sphere(level: u32, amplitude: f64) -> Result<MeshData, JsError> {
-    if level > 8 || !amplitude.is_finite() {
-        return Err(JsError::new("bumpySphere: level must be at most 8 and amplitude finite"));
-    }
-    let (p, f) = decflow_kernels::shapes::bumpy_sphere(level, amplitude);
-    Ok(MeshData::from_parts(&p, &f))
-}
-
 /// A torus of revolution (centre radius `big_r`, tube radius `r`, `nu` × `nv` quads split in two).
 #[wasm_bindgen(js_name = torusMesh)]
 pub fn torus_mesh(big_r: f64, r: f64, nu: usize, nv: usize) -> Result<MeshData, JsError> {
