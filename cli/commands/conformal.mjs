@@ -4,28 +4,33 @@ import { parseArgs } from '../args.mjs';
 import { loadMesh, writeObj } from '../io.mjs';
 import { CliError, guard, loadKernels } from '../wasm.mjs';
 
-export const HELP = `usage: decflow conformal mesh.obj --step TAU --steps N [--out out.obj] [--json]
+export const HELP = `usage: decflow conformal mesh.obj --step TAU --steps N [--eigen preconditioned|direct] [--out out.obj] [--json]
 
 Conformal Willmore flow by spin transformations: ρ = −2τH projected off {1, N}, the closest integrable
-spin transformation by inverse iteration, positions by a cotan Poisson solve, centroid and area kept.
+spin transformation as the smallest eigenvector of E(ρ) (--eigen preconditioned, the default: LOBPCG
+preconditioned by the scalar part of E, with a fall-back to the factorisation; direct: one sparse
+Cholesky of E and inverse iteration, flows-spec §4.2), positions by a cotan Poisson solve, centroid and area kept.
 TAU is the step in curvature space (stable below 1; 0.5 is a large step). JSON: {step, steps: [{step,
-willmore, eigen_residual, qc_mean, qc_max, seconds, phases}], phase_seconds} with step 0 the input.
+willmore, eigen_residual, eigen_method, qc_mean, qc_max, seconds, phases}], phase_seconds} with step 0 the input.
 Closed genus-0 manifolds only; other surfaces are refused with the reason.
 `;
 
 export async function run(argv, { out }) {
-  const { flags, positional } = parseArgs(argv, { values: ['step', 'steps', 'out'] });
+  const { flags, positional } = parseArgs(argv, { values: ['step', 'steps', 'out', 'eigen'] });
   if (flags.help) return out(HELP), 0;
   const tau = Number(flags.step ?? 0.5);
   const steps = Number(flags.steps ?? 1);
   if (!(tau > 0 && Number.isFinite(tau))) throw new CliError('--step must be a positive number (τ in curvature space)', 2);
   if (!(Number.isInteger(steps) && steps >= 1)) throw new CliError('--steps must be a positive integer', 2);
+  const eigen = String(flags.eigen ?? 'preconditioned');
+  if (!['preconditioned', 'direct'].includes(eigen)) throw new CliError(`--eigen must be preconditioned or direct, not '${eigen}'`, 2);
   const k = await loadKernels();
   const mesh = loadMesh(k, positional[0]);
   const faces = mesh.faces;
   let flow;
   try {
     flow = guard(k, 'setting up the conformal flow', () => new k.ConformalSurfaceFlow(mesh.positions, faces));
+    flow.setEigenMethod(eigen);
   } catch (e) {
     throw new CliError(`${positional[0]}: ${e.message}`);
   } finally {

@@ -45,6 +45,19 @@ describe('decflow conformal', () => {
       expect(res.phase_seconds[phase]).toBeGreaterThanOrEqual(0);
     }
   });
+  it('the preconditioned eigensolver (default) and the direct one give the same flow', () => {
+    const a = decflowJson('conformal', blob, '--step', '0.5', '--steps', '2');
+    const b = decflowJson('conformal', blob, '--step', '0.5', '--steps', '2', '--eigen', 'direct');
+    for (let i = 1; i <= 2; i++) {
+      expect(a.steps[i].eigen_method).toBe('preconditioned');
+      expect(b.steps[i].eigen_method).toBe('krylov');
+      expect(Math.abs(a.steps[i].willmore - b.steps[i].willmore)).toBeLessThan(1e-8 * b.steps[i].willmore);
+      expect(a.steps[i].eigen_residual).toBeLessThan(1e-10);
+    }
+    const bad = decflow('conformal', blob, '--eigen', 'cg');
+    expect(bad.code).toBe(2);
+    expect(bad.stderr).toContain('--eigen must be preconditioned or direct');
+  });
   it('refuses a torus (genus 1) with a clear message instead of a wrong result', () => {
     const r = decflow('conformal', torus, '--step', '0.5');
     expect(r.code).not.toBe(0);

@@ -33,8 +33,15 @@ pub struct ConformalStepBench {
 impl ConformalStepBench {
     /// Untimed set-up: bumpy blob at icosphere `level`, default options.
     pub fn new(level: u32) -> Self {
+        Self::with_eigen_method(level, crate::EigenOptions::default().method)
+    }
+
+    /// [`Self::new`] with the eigensolver `method` (the direct one for comparison).
+    pub fn with_eigen_method(level: u32, method: crate::EigenMethod) -> Self {
         let (mesh, p) = decflow_flows::examples::bumpy_blob(level);
-        let flow = ConformalFlow::new(mesh, p, ConformalOptions::default()).expect("benchmark mesh is genus 0");
+        let mut options = ConformalOptions::default();
+        options.eigen.method = method;
+        let flow = ConformalFlow::new(mesh, p, options).expect("benchmark mesh is genus 0");
         ConformalStepBench { flow, taken: 0, last: None }
     }
 

@@ -24,7 +24,10 @@ pub fn transformed_edges(mesh: &TriangleMesh, p: &[[f64; 3]], lambda: &[f64], ou
         // flows-spec §4.2: ẽ = ⅓ λ̄_i e λ_i + ⅙ λ̄_i e λ_j + ⅙ λ̄_j e λ_i + ⅓ λ̄_j e λ_j
         let ea = e * la;
         let eb = e * lb;
-        let t = (ca * ea).scale(1.0 / 3.0) + (ca * eb).scale(1.0 / 6.0) + (cb * ea).scale(1.0 / 6.0) + (cb * eb).scale(1.0 / 3.0);
+        let t = (ca * ea).scale(1.0 / 3.0)
+            + (ca * eb).scale(1.0 / 6.0)
+            + (cb * ea).scale(1.0 / 6.0)
+            + (cb * eb).scale(1.0 / 3.0);
         out.push(t.imag());
     }
 }

@@ -76,10 +76,9 @@ impl fmt::Display for TopologyIssue {
 impl fmt::Display for StepFailure {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            StepFailure::EigenResidual { residual, limit } => write!(
-                f,
-                "the Dirac eigenproblem did not converge (relative residual {residual:.2e} > {limit:.1e})"
-            ),
+            StepFailure::EigenResidual { residual, limit } => {
+                write!(f, "the Dirac eigenproblem did not converge (relative residual {residual:.2e} > {limit:.1e})")
+            }
             StepFailure::Solver { phase, error } => write!(f, "the {phase} solve failed: {error}"),
             StepFailure::NonFinite => write!(f, "the new positions are not finite"),
             StepFailure::InvertedFaces { count, first } => {

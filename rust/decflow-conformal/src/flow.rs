@@ -5,8 +5,11 @@
 //!    barycentric A (cached from the end of the previous step); ρ = τ·P(−2H) with P the
 //!    A-orthogonal projection off {1, N_x, N_y, N_z} ([`crate::direction`], §4.3–4.4);
 //! 2. **assemble** — E(ρ) per face and corner pair ([`crate::dirac`], §4.2);
-//! 3. **factor** — K = E + σM_V, one sparse Cholesky (symbolic analysis reused, §4.2);
-//! 4. **eigen** — shifted inverse iteration, Krylov-accelerated ([`crate::eigen`], §4.2);
+//! 3. **factor** — by default the scalar part S of K = E + σM_V ([`crate::lobpcg`]); with the
+//!    direct methods, or when LOBPCG does not converge, K itself (sparse Cholesky, symbolic
+//!    analysis reused, §4.2);
+//! 4. **eigen** — LOBPCG preconditioned by S ([`crate::lobpcg`]), or shifted inverse
+//!    iteration, Krylov-accelerated ([`crate::eigen`], §4.2);
 //! 5. **edges** — transformed edges ẽ ([`crate::edges`], §4.2);
 //! 6. **poisson** — (−C) f̃ = ∇·ẽ with the current cotan weights ([`crate::poisson`], §4.2);
 //! 7. **normalize** — centroid to the origin, area back to A0, rotation onto the previous
@@ -27,8 +30,9 @@ use crate::dirac::{assemble_dirac, cross, dot, norm, sub};
 use crate::direction::willmore_rho;
 use crate::distortion::{angle_change_deg, face_distortion, mean_max};
 use crate::edges::transformed_edges;
-use crate::eigen::{add_mass_shift, smallest_eigenpair};
+use crate::eigen::{add_mass_shift, smallest_eigenpair, EigenMethod, EigenOptions};
 use crate::error::{ConformalError, StepFailure, TopologyIssue};
+use crate::lobpcg::{lobpcg, scalar_part, QuaternionMatrix};
 use crate::normalize::{best_rotation, weighted_centroid};
 use crate::options::ConformalOptions;
 use crate::pattern::VertexPattern;
@@ -106,8 +110,11 @@ pub struct ConformalStepReport {
     pub eigenvalue: f64,
     /// Relative residual ‖Eλ − γMλ‖/‖Mλ‖ in unit-sphere units ([`crate::eigen`]).
     pub eigen_residual: f64,
-    /// Inverse iterations done.
+    /// Iterations of the method that produced λ (LOBPCG iterations, or inverse iterations).
     pub eigen_iterations: usize,
+    /// The method that produced λ: [`EigenMethod::Preconditioned`], or the direct one
+    /// (after a preconditioned run that did not converge, see [`ConformalFlow::fallbacks`]).
+    pub eigen_method: EigenMethod,
     /// Shift ε actually used (raised ×1000 if the first Cholesky failed).
     pub shift_epsilon: f64,
     /// Mean |f̃_j − f̃_i − ẽ_ij| / |ẽ_ij| after the Poisson solve.
@@ -124,7 +131,8 @@ pub struct ConformalStepReport {
     pub area: f64,
     /// Largest vertex displacement of the step (after normalisation).
     pub max_displacement: f64,
-    /// The Dirac factorisation reused the stored symbolic analysis.
+    /// The factorisation of this step (of S for the preconditioned eigensolver, of K for the
+    /// direct one) reused the stored symbolic analysis.
     pub symbolic_reused: bool,
 }
 
@@ -139,6 +147,11 @@ pub struct ConformalFlow {
     k: CscMatrix<f64>,
     diag_pos: Vec<[usize; 4]>,
     eig: CholeskySolver,
+    /// S + σ_T M (the scalar part of K, [`crate::lobpcg`]) and its factorisation.
+    s: CscMatrix<f64>,
+    prec: CholeskySolver,
+    /// Steps whose LOBPCG did not converge and fell back to the factorisation of K.
+    fallbacks: usize,
     poisson: PoissonSolver,
     referenced: Vec<bool>,
     a0: f64,
@@ -218,7 +231,11 @@ impl ConformalFlow {
     /// closed genus-0 surfaces; this mesh has genus g", boundary, non-manifold, several
     /// components, inconsistent orientation), [`ConformalError::DegenerateInput`],
     /// [`ConformalError::Geometry`], [`ConformalError::InvalidOption`].
-    pub fn new(mesh: TriangleMesh, positions: Vec<[f64; 3]>, options: ConformalOptions) -> Result<Self, ConformalError> {
+    pub fn new(
+        mesh: TriangleMesh,
+        positions: Vec<[f64; 3]>,
+        options: ConformalOptions,
+    ) -> Result<Self, ConformalError> {
         options.validate().map_err(ConformalError::InvalidOption)?;
         check_supported(&mesh, &positions)?;
         let n = mesh.n_vertices();
@@ -230,6 +247,7 @@ impl ConformalFlow {
         }
         let pattern = VertexPattern::new(&mesh);
         let k = pattern.block_matrix();
+        let s = pattern.scalar_matrix(vec![0.0; pattern.nnz()]);
         let diag_pos = (0..n)
             .map(|i| {
                 let (base, stride) = pattern.block_offset(pattern.diag[i], i);
@@ -250,6 +268,9 @@ impl ConformalFlow {
             k,
             diag_pos,
             eig: CholeskySolver::new(),
+            s,
+            prec: CholeskySolver::new(),
+            fallbacks: 0,
             poisson,
             referenced,
             a0,
@@ -319,6 +340,17 @@ impl ConformalFlow {
         self.options = options;
         Ok(())
     }
+    /// Steps whose preconditioned eigensolver did not converge and fell back to factoring
+    /// K = E + σM_V ([`crate::EigenMethod::Preconditioned`]).
+    pub fn fallbacks(&self) -> usize {
+        self.fallbacks
+    }
+
+    /// Statistics of the factored preconditioner S + σ_T M ([`crate::lobpcg`]).
+    pub fn preconditioner_stats(&self) -> CholeskyStats {
+        self.prec.stats()
+    }
+
     /// Statistics of the Dirac Cholesky (analyses, factorisations, solves).
     pub fn eigen_solver_stats(&self) -> CholeskyStats {
         self.eig.stats()
@@ -429,29 +461,75 @@ impl ConformalFlow {
         let mut eps = self.options.eigen.shift_epsilon;
         let mut sigma = eps * scale;
         add_mass_shift(&mut self.k, &self.diag_pos, &self.area, sigma);
-        let analysed_before = self.eig.stats().analyses;
-        let mut tries = 0;
-        loop {
-            match self.eig.factor(&self.k) {
-                Ok(_) => break,
-                Err(SolveError::NotPositiveDefinite { .. }) if tries < 2 => {
-                    tries += 1;
-                    let new_sigma = sigma * 1e3;
-                    add_mass_shift(&mut self.k, &self.diag_pos, &self.area, new_sigma - sigma);
-                    sigma = new_sigma;
-                    eps *= 1e3;
-                }
-                Err(error) => return Err(Self::fail(tau, StepFailure::Solver { phase: "factor", error })),
-            }
-        }
-        let symbolic_reused = self.eig.stats().analyses == analysed_before;
-        mark(Phase::Factor);
-
-        // 4. inverse iteration (flows-spec §4.2)
         let total_area: f64 = self.area.iter().sum();
         let res_scale = total_area / (4.0 * std::f64::consts::PI);
-        let eig = smallest_eigenpair(&self.k, sigma, &self.area, &mut self.eig, &self.options.eigen, res_scale)
+        let opts = self.options.eigen;
+        // 3–4 (preconditioned): LOBPCG with the factored scalar part S of K
+        // ([`crate::lobpcg`]); K itself is factored only if that does not converge
+        let mut found = None;
+        let mut prec_reused = false;
+        if opts.method == EigenMethod::Preconditioned {
+            scalar_part(&self.k, &self.pattern, &self.area, &mut self.s);
+            let fail = |error| Self::fail(tau, StepFailure::Solver { phase: "factor", error });
+            let before = self.prec.stats().analyses;
+            self.prec.factor(&self.s).map_err(fail)?;
+            prec_reused = self.prec.stats().analyses == before;
+            mark(Phase::Factor);
+            let kq = QuaternionMatrix::from_blocks(&self.k, &self.pattern);
+            let r = lobpcg(
+                &kq,
+                sigma,
+                &self.area,
+                &mut self.prec,
+                opts.tolerance,
+                opts.preconditioned_max_iterations,
+                res_scale,
+            )
             .map_err(|error| Self::fail(tau, StepFailure::Solver { phase: "eigen", error }))?;
+            if r.residual <= opts.tolerance {
+                found = Some(r);
+            } else {
+                self.fallbacks += 1;
+            }
+        }
+        let symbolic_reused;
+        let eigen_method;
+        let eig = match found {
+            Some(r) => {
+                symbolic_reused = prec_reused;
+                eigen_method = EigenMethod::Preconditioned;
+                r
+            }
+            None => {
+                let analysed_before = self.eig.stats().analyses;
+                let mut tries = 0;
+                loop {
+                    match self.eig.factor(&self.k) {
+                        Ok(_) => break,
+                        Err(SolveError::NotPositiveDefinite { .. }) if tries < 2 => {
+                            tries += 1;
+                            let new_sigma = sigma * 1e3;
+                            add_mass_shift(&mut self.k, &self.diag_pos, &self.area, new_sigma - sigma);
+                            sigma = new_sigma;
+                            eps *= 1e3;
+                        }
+                        Err(error) => return Err(Self::fail(tau, StepFailure::Solver { phase: "factor", error })),
+                    }
+                }
+                symbolic_reused = self.eig.stats().analyses == analysed_before;
+                if opts.method != EigenMethod::Preconditioned {
+                    mark(Phase::Factor);
+                }
+                // 4. inverse iteration (flows-spec §4.2)
+                let direct = EigenOptions {
+                    method: if opts.method == EigenMethod::Power { EigenMethod::Power } else { EigenMethod::Krylov },
+                    ..opts
+                };
+                eigen_method = direct.method;
+                smallest_eigenpair(&self.k, sigma, &self.area, &mut self.eig, &direct, res_scale)
+                    .map_err(|error| Self::fail(tau, StepFailure::Solver { phase: "eigen", error }))?
+            }
+        };
         mark(Phase::Eigen);
         if !(eig.residual <= self.options.max_eigen_residual) {
             return Err(Self::fail(
@@ -564,11 +642,7 @@ impl ConformalFlow {
             self.newp = newp;
             return Err(Self::fail(tau, StepFailure::WillmoreIncrease { before: self.willmore, after: w, limit }));
         }
-        let max_displacement = newp
-            .iter()
-            .zip(&self.positions)
-            .map(|(a, b)| norm(sub(*a, *b)))
-            .fold(0.0f64, f64::max);
+        let max_displacement = newp.iter().zip(&self.positions).map(|(a, b)| norm(sub(*a, *b))).fold(0.0f64, f64::max);
         face_distortion(&self.mesh, &self.input, &newp, &mut self.distortion);
         let (qc_mean, qc_max) = mean_max(&self.distortion);
         let (am, ax) = angle_change_deg(&self.mesh, &self.input, &newp);
@@ -587,6 +661,7 @@ impl ConformalFlow {
             eigenvalue: eig.eigenvalue,
             eigen_residual: eig.residual,
             eigen_iterations: eig.iterations,
+            eigen_method,
             shift_epsilon: eps,
             poisson_misfit: misfit,
             qc_mean,

@@ -11,6 +11,7 @@
 //! * [`pattern`] — fixed sparsity patterns (vertex adjacency, and in 4×4 blocks);
 //! * [`dirac`] — E(ρ) = (D − R)ᵀM_F(D − R) by the per-face block formula (§4.2);
 //! * [`eigen`] — shifted inverse iteration with one Cholesky (§4.2);
+//! * [`lobpcg`] — the default eigensolver: LOBPCG preconditioned by the scalar part of E;
 //! * [`edges`] — transformed edges ẽ (§4.2);
 //! * [`poisson`] — the cotan Poisson reconstruction (§4.2);
 //! * [`normalize`] — centroid, area, rotation alignment, Procrustes (§4.2, §4.7);
@@ -37,6 +38,7 @@ pub mod edges;
 pub mod eigen;
 mod error;
 mod flow;
+pub mod lobpcg;
 pub mod normalize;
 mod options;
 pub mod pattern;

@@ -51,8 +51,7 @@ pub fn procrustes_align(x: &[[f64; 3]], y: &[[f64; 3]], w: &[f64]) -> Vec<[f64; 
     let (cx, cy) = (weighted_centroid(x, w), weighted_centroid(y, w));
     let r = best_rotation(x, y, w);
     let (mut num, mut den) = (0.0, 0.0);
-    let rot: Vec<Vector3<f64>> =
-        x.iter().map(|a| r * Vector3::new(a[0] - cx[0], a[1] - cx[1], a[2] - cx[2])).collect();
+    let rot: Vec<Vector3<f64>> = x.iter().map(|a| r * Vector3::new(a[0] - cx[0], a[1] - cx[1], a[2] - cx[2])).collect();
     for ((u, b), &wi) in rot.iter().zip(y).zip(w) {
         let v = Vector3::new(b[0] - cy[0], b[1] - cy[1], b[2] - cy[2]);
         num += wi * u.dot(&v);

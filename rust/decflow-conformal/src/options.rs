@@ -48,6 +48,9 @@ impl ConformalOptions {
         if e.max_iterations == 0 || e.max_iterations > 1000 {
             return Err("eigen.max_iterations must be in 1..=1000");
         }
+        if e.preconditioned_max_iterations > 10_000 {
+            return Err("eigen.preconditioned_max_iterations must be ≤ 10000");
+        }
         if !(e.tolerance >= 0.0) {
             return Err("eigen.tolerance must be ≥ 0");
         }

@@ -60,11 +60,8 @@ impl VertexPattern {
             let s = col_ptr[c];
             s + row_idx[s..col_ptr[c + 1]].binary_search(&row).expect("adjacent pair is in the pattern")
         };
-        let edge = mesh
-            .edges()
-            .iter()
-            .map(|&[a, b]| [find(a as usize, b as usize), find(b as usize, a as usize)])
-            .collect();
+        let edge =
+            mesh.edges().iter().map(|&[a, b]| [find(a as usize, b as usize), find(b as usize, a as usize)]).collect();
         let face = mesh
             .faces()
             .iter()

@@ -175,7 +175,11 @@ mod tests {
 
     #[test]
     fn hamilton_rules_and_blocks() {
-        let (i, j, k) = (Quaternion::new(0.0, 1.0, 0.0, 0.0), Quaternion::new(0.0, 0.0, 1.0, 0.0), Quaternion::new(0.0, 0.0, 0.0, 1.0));
+        let (i, j, k) = (
+            Quaternion::new(0.0, 1.0, 0.0, 0.0),
+            Quaternion::new(0.0, 0.0, 1.0, 0.0),
+            Quaternion::new(0.0, 0.0, 0.0, 1.0),
+        );
         assert_eq!(i * j, k);
         assert_eq!(j * k, i);
         assert_eq!(k * i, j);

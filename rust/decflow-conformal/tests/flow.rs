@@ -121,7 +121,8 @@ fn inverse_iteration_converges_and_rho_zero_is_trivial() {
     let total: f64 = a.iter().sum();
     for (rho, label) in [(f.willmore_rho(0.5), "willmore"), (vec![0.0; m.n_vertices()], "zero")] {
         let mut k = dirac_matrix(&m, &p, &rho);
-        let mean_d: f64 = (0..k.nrows()).map(|i| k.get_entry(i, i).unwrap().into_value()).sum::<f64>() / k.nrows() as f64;
+        let mean_d: f64 =
+            (0..k.nrows()).map(|i| k.get_entry(i, i).unwrap().into_value()).sum::<f64>() / k.nrows() as f64;
         let sigma = 1e-10 * mean_d / (total / a.len() as f64);
         for (i, &ai) in a.iter().enumerate() {
             for c in 0..4 {
@@ -132,7 +133,8 @@ fn inverse_iteration_converges_and_rho_zero_is_trivial() {
         }
         let mut s = CholeskySolver::new();
         s.factor(&k).unwrap();
-        let opts = EigenOptions { method: EigenMethod::Power, min_iterations: 1, tolerance: 1e-10, ..Default::default() };
+        let opts =
+            EigenOptions { method: EigenMethod::Power, min_iterations: 1, tolerance: 1e-10, ..Default::default() };
         let r = inverse_iteration(&k, sigma, &a, &mut s, &opts, total / (4.0 * std::f64::consts::PI)).unwrap();
         println!("{label}: γ = {:.3e}, residual {:.2e} after {} iterations", r.eigenvalue, r.residual, r.iterations);
         assert!(r.residual < 1e-10 && r.iterations <= 3, "{label}: residual {:e} in {}", r.residual, r.iterations);
@@ -157,7 +159,10 @@ fn rho_zero_returns_input_up_to_similarity() {
         let mut f = flow(&m, &p);
         let r = f.spin_transform(&vec![0.0; m.n_vertices()]).unwrap();
         let d = similarity_distance(f.positions(), &p);
-        println!("ρ = 0: residual {:.2e} after {} iterations, γ {:.2e}, distance {d:.2e}", r.eigen_residual, r.eigen_iterations, r.eigenvalue);
+        println!(
+            "ρ = 0: residual {:.2e} after {} iterations, γ {:.2e}, distance {d:.2e}",
+            r.eigen_residual, r.eigen_iterations, r.eigenvalue
+        );
         assert!(d <= 1e-10, "ρ = 0 moved the mesh by {d:e} (relative)");
         assert!(r.qc_max - 1.0 < 1e-9, "qc_max {}", r.qc_max);
         assert!((r.willmore - r.willmore_before).abs() <= 1e-9 * r.willmore);
@@ -311,7 +316,15 @@ fn spot_flows_without_inversions() {
     for _ in 0..3 {
         // the inversion guard (face normal vs previous step) is on by default: Ok means no flip
         let r = f.step(0.5).unwrap_or_else(|e| panic!("spot: {e}"));
-        print!(" → {:.4} (QC {:.3}/{:.3}, res {:.1e})", r.willmore, r.qc_mean, r.qc_max, r.eigen_residual);
+        print!(
+            " → {:.4} (QC {:.3}/{:.3}, res {:.1e}, {} {} it)",
+            r.willmore,
+            r.qc_mean,
+            r.qc_max,
+            r.eigen_residual,
+            r.eigen_method.name(),
+            r.eigen_iterations
+        );
         assert!(r.willmore < w);
         w = r.willmore;
     }
@@ -396,8 +409,25 @@ fn phases_marks_and_symbolic_reuse() {
     assert!(!r1.symbolic_reused);
     let r2 = f.step(0.5).unwrap();
     assert!(r2.symbolic_reused);
-    assert_eq!(f.eigen_solver_stats().analyses, 1);
+    // the default eigensolver factors the scalar preconditioner, never the 4|V| matrix
+    assert_eq!(r2.eigen_method, EigenMethod::Preconditioned);
+    assert_eq!(f.preconditioner_stats().analyses, 1);
+    assert_eq!(f.preconditioner_stats().factorizations, 2);
+    assert_eq!(f.eigen_solver_stats().analyses, 0);
+    assert_eq!(f.fallbacks(), 0);
     assert_eq!(f.poisson_solver_stats().analyses, 1);
+    // the direct method analyses K once and reuses it
+    let direct = ConformalOptions {
+        eigen: EigenOptions { method: EigenMethod::Krylov, ..Default::default() },
+        ..Default::default()
+    };
+    let mut g = ConformalFlow::new(m.clone(), p.clone(), direct).unwrap();
+    assert!(!g.step(0.5).unwrap().symbolic_reused);
+    let r = g.step(0.5).unwrap();
+    assert!(r.symbolic_reused);
+    assert_eq!(r.eigen_method, EigenMethod::Krylov);
+    assert_eq!(g.eigen_solver_stats().analyses, 1);
+    assert_eq!(g.preconditioner_stats().factorizations, 0);
     assert_eq!(r2.step, 2);
     f.reset();
     assert_eq!(f.positions(), &p[..]);
@@ -415,4 +445,62 @@ fn unreferenced_vertices_stay_put() {
     let (r, s) = (f.step(0.5).unwrap(), g.step(0.5).unwrap());
     assert_eq!(f.positions()[n], [5.0, 5.0, 5.0]);
     assert!((r.willmore - s.willmore).abs() <= 1e-9 * s.willmore);
+}
+
+fn with_method(method: EigenMethod) -> ConformalOptions {
+    ConformalOptions { eigen: EigenOptions { method, ..Default::default() }, ..Default::default() }
+}
+
+#[test]
+fn quaternion_product_equals_block_matrix_product() {
+    use decflow_conformal::lobpcg::QuaternionMatrix;
+    use decflow_conformal::pattern::{csc_mul, VertexPattern};
+    let (m, p) = small_mesh(2);
+    let f = flow(&m, &p);
+    let rho = f.willmore_rho(0.5);
+    let pat = VertexPattern::new(&m);
+    let mut k = pat.block_matrix();
+    decflow_conformal::dirac::assemble_dirac(&m, &p, &rho, &pat, k.values_mut());
+    let q = QuaternionMatrix::from_blocks(&k, &pat);
+    let x: Vec<f64> = (0..4 * m.n_vertices()).map(|i| ((i as f64) * 0.37).sin()).collect();
+    let (mut a, mut b) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+    csc_mul(&k, &x, &mut a);
+    q.mul(&x, &mut b);
+    let scale = a.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+    let err = a.iter().zip(&b).fold(0.0f64, |s, (u, v)| s.max((u - v).abs()));
+    assert!(scale > 1.0 && err <= 1e-12 * scale, "err {err} scale {scale}");
+}
+
+#[test]
+fn preconditioned_and_direct_eigensolvers_give_the_same_step() {
+    for (m, p) in [bumpy_blob(3), ellipsoid(3, ELLIPSOID)] {
+        let mut a = ConformalFlow::new(m.clone(), p.clone(), with_method(EigenMethod::Preconditioned)).unwrap();
+        let mut b = ConformalFlow::new(m.clone(), p.clone(), with_method(EigenMethod::Krylov)).unwrap();
+        for _ in 0..3 {
+            let (ra, rb) = (a.step(0.5).unwrap(), b.step(0.5).unwrap());
+            assert_eq!(ra.eigen_method, EigenMethod::Preconditioned);
+            assert!(ra.eigen_residual <= 1e-10, "{}", ra.eigen_residual);
+            assert!((ra.eigenvalue - rb.eigenvalue).abs() <= 1e-8 * rb.eigenvalue.abs().max(1e-12));
+            assert!((ra.willmore - rb.willmore).abs() <= 1e-8 * rb.willmore, "{} vs {}", ra.willmore, rb.willmore);
+            // λ is unique up to a constant quaternion factor; the step's result is not
+            let d = similarity_distance(a.positions(), b.positions());
+            assert!(d <= 1e-7, "positions differ by {d}");
+        }
+    }
+}
+
+#[test]
+fn preconditioned_falls_back_to_the_factorisation() {
+    let (m, p) = bumpy_blob(3);
+    let mut opts = with_method(EigenMethod::Preconditioned);
+    opts.eigen.preconditioned_max_iterations = 2; // cannot converge in 2
+    let mut f = ConformalFlow::new(m.clone(), p.clone(), opts).unwrap();
+    let r = f.step(0.5).unwrap();
+    assert_eq!(f.fallbacks(), 1);
+    assert_eq!(r.eigen_method, EigenMethod::Krylov);
+    assert!(r.eigen_residual <= 1e-10);
+    assert_eq!(f.eigen_solver_stats().factorizations, 1);
+    let mut g = ConformalFlow::new(m, p, with_method(EigenMethod::Krylov)).unwrap();
+    let rg = g.step(0.5).unwrap();
+    assert!((r.willmore - rg.willmore).abs() <= 1e-10 * rg.willmore);
 }

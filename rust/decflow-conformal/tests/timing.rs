@@ -21,13 +21,19 @@ fn native_step_timings() {
             });
             let total = start.elapsed().as_secs_f64();
             let r = b.last_report().unwrap();
-            print!("  run {run}: {total:.3} s (checksum {c:.4}, W {:.4}, it {}, res {:.1e}):", r.willmore, r.eigen_iterations, r.eigen_residual);
+            print!(
+                "  run {run}: {total:.3} s (checksum {c:.4}, W {:.4}, it {}, res {:.1e}):",
+                r.willmore, r.eigen_iterations, r.eigen_residual
+            );
             for (p, t) in phases {
                 print!(" {} {:.1} ms", p.name(), 1e3 * t);
             }
             println!();
         }
         let s = b.flow().eigen_solver_stats();
-        println!("  dirac cholesky: n {} nnz {} factor_len {} supernodal {}", s.n, s.matrix_nnz, s.factor_len, s.supernodal);
+        println!(
+            "  dirac cholesky: n {} nnz {} factor_len {} supernodal {}",
+            s.n, s.matrix_nnz, s.factor_len, s.supernodal
+        );
     }
 }

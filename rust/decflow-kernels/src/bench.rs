@@ -39,20 +39,71 @@ pub static CASES: &[Case] = &[
     Case { name: "mcf cotan step 10k V t=100h² (direct, symbolic reused)", setup: || mcf(5, 100.0) },
     Case { name: "mcf cotan step 41k V t=100h² (direct, symbolic reused)", setup: || mcf(6, 100.0) },
     Case { name: "mcf cotan step 164k V t=100h² (direct, symbolic reused)", setup: || mcf(7, 100.0) },
-    Case { name: "mcf cotan first step 10k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(5)) },
-    Case { name: "mcf cotan first step 41k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(6)) },
-    Case { name: "mcf cotan first step 164k V t=100h² (set-up + analyse + factor)", setup: || Box::new(McfFirst::new(7)) },
-    Case { name: "conformal step bumpy blob 2.6k V tau=0.5", setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(4))) },
-    Case { name: "conformal step bumpy blob 41k V tau=0.5", setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(6))) },
+    Case {
+        name: "mcf cotan first step 10k V t=100h² (set-up + analyse + factor)",
+        setup: || Box::new(McfFirst::new(5)),
+    },
+    Case {
+        name: "mcf cotan first step 41k V t=100h² (set-up + analyse + factor)",
+        setup: || Box::new(McfFirst::new(6)),
+    },
+    Case {
+        name: "mcf cotan first step 164k V t=100h² (set-up + analyse + factor)",
+        setup: || Box::new(McfFirst::new(7)),
+    },
+    Case {
+        name: "conformal step bumpy blob 2.6k V tau=0.5",
+        setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(4))),
+    },
+    Case {
+        name: "conformal step bumpy blob 41k V tau=0.5",
+        setup: || Box::new(Conformal(conformal::bench::ConformalStepBench::new(6))),
+    },
+    Case {
+        name: "conformal step (direct eigensolver) bumpy blob 2.6k V tau=0.5",
+        setup: || {
+            Box::new(Conformal(conformal::bench::ConformalStepBench::with_eigen_method(
+                4,
+                conformal::EigenMethod::Krylov,
+            )))
+        },
+    },
+    Case {
+        name: "conformal step (direct eigensolver) bumpy blob 41k V tau=0.5",
+        setup: || {
+            Box::new(Conformal(conformal::bench::ConformalStepBench::with_eigen_method(
+                6,
+                conformal::EigenMethod::Krylov,
+            )))
+        },
+    },
     Case { name: "curve positions step 1k", setup: || Box::new(CurveStep::positions(1_000)) },
     Case { name: "curve positions step 10k", setup: || Box::new(CurveStep::positions(10_000)) },
     Case { name: "curve positions step 100k", setup: || Box::new(CurveStep::positions(100_000)) },
-    Case { name: "curve isometric step 1k", setup: || Box::new(CurveStep::isometric(1_000, IsometricMode::Unconstrained)) },
-    Case { name: "curve isometric step 10k", setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::Unconstrained)) },
-    Case { name: "curve isometric step 100k", setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::Unconstrained)) },
-    Case { name: "curve isometric-closed step 1k", setup: || Box::new(CurveStep::isometric(1_000, IsometricMode::ConstrainedClosed)) },
-    Case { name: "curve isometric-closed step 10k", setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::ConstrainedClosed)) },
-    Case { name: "curve isometric-closed step 100k", setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::ConstrainedClosed)) },
+    Case {
+        name: "curve isometric step 1k",
+        setup: || Box::new(CurveStep::isometric(1_000, IsometricMode::Unconstrained)),
+    },
+    Case {
+        name: "curve isometric step 10k",
+        setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::Unconstrained)),
+    },
+    Case {
+        name: "curve isometric step 100k",
+        setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::Unconstrained)),
+    },
+    Case {
+        name: "curve isometric-closed step 1k",
+        setup: || Box::new(CurveStep::isometric(1_000, IsometricMode::ConstrainedClosed)),
+    },
+    Case {
+        name: "curve isometric-closed step 10k",
+        setup: || Box::new(CurveStep::isometric(10_000, IsometricMode::ConstrainedClosed)),
+    },
+    Case {
+        name: "curve isometric-closed step 100k",
+        setup: || Box::new(CurveStep::isometric(100_000, IsometricMode::ConstrainedClosed)),
+    },
 ];
 
 /// One conformal flow step (flows-spec §4.3), reset to the input every few steps; phases marked.
@@ -89,7 +140,9 @@ struct McfFirst {
 impl McfFirst {
     fn new(level: u32) -> Self {
         let (mesh, p) = flows::examples::benchmark_sphere(level);
-        let h2 = dec::geometry::edge_lengths(&mesh, &p).map(|l| l.iter().map(|x| x * x).sum::<f64>() / l.len() as f64).expect("h2");
+        let h2 = dec::geometry::edge_lengths(&mesh, &p)
+            .map(|l| l.iter().map(|x| x * x).sum::<f64>() / l.len() as f64)
+            .expect("h2");
         McfFirst { mesh, p, t: 100.0 * h2 }
     }
 }

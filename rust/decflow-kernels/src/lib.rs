@@ -1,10 +1,10 @@
 //! decflow kernels: one entry point over the DEC core ([`dec`]), the curve flows ([`curves`]),
 //! generated shapes and the benchmark cases. Pure functions over plain data; no web dependencies.
 
+pub use decflow_conformal as conformal;
 pub use decflow_curves as curves;
 pub use decflow_dec as dec;
 pub use decflow_flows as flows;
-pub use decflow_conformal as conformal;
 
 pub mod bench;
 pub mod shapes;

@@ -118,7 +118,10 @@ fn stress_mcf_10k_steps_each_operator() {
         if lap != Laplacian::Cotan {
             assert!(worst < 1e-6, "{lap:?}: volume drifted by {worst:e}");
         }
-        println!("{lap:?}: {ok} steps, {refused} refused, worst |V/V0 - 1| = {worst:.1e}, W = {:.4}", flow.willmore_energy());
+        println!(
+            "{lap:?}: {ok} steps, {refused} refused, worst |V/V0 - 1| = {worst:.1e}, W = {:.4}",
+            flow.willmore_energy()
+        );
     }
 }
 

@@ -2,7 +2,7 @@
 //! a stepper object, reports as JSON with the time of each phase (read from `performance.now()`,
 //! which Workers, pages and Node all have).
 
-use decflow_kernels::conformal::{ConformalFlow, ConformalOptions, ConformalStepReport};
+use decflow_kernels::conformal::{ConformalFlow, ConformalOptions, ConformalStepReport, EigenMethod};
 use decflow_kernels::dec::TriangleMesh;
 use serde_json::{json, Map, Value};
 use wasm_bindgen::prelude::*;
@@ -26,6 +26,7 @@ fn report_json(r: &ConformalStepReport, phases: Map<String, Value>) -> String {
     json!({
         "step": r.step, "tau": r.tau, "willmore": r.willmore, "willmore_before": r.willmore_before,
         "eigenvalue": r.eigenvalue, "eigen_residual": r.eigen_residual, "eigen_iterations": r.eigen_iterations,
+        "eigen_method": r.eigen_method.name(),
         "qc_mean": r.qc_mean, "qc_max": r.qc_max, "angle_change_mean_deg": r.angle_change_mean_deg,
         "angle_change_max_deg": r.angle_change_max_deg, "area": r.area, "poisson_misfit": r.poisson_misfit,
         "max_displacement": r.max_displacement, "symbolic_reused": r.symbolic_reused, "phases": phases,
@@ -53,6 +54,23 @@ impl ConformalSurfaceFlow {
         Ok(ConformalSurfaceFlow { inner: ConformalFlow::new(mesh, p, ConformalOptions::default()).map_err(err)? })
     }
 
+    /// Chooses the eigensolver: "preconditioned" (default: LOBPCG with the scalar part of E,
+    /// falling back to the factorisation when it does not converge) or "direct" (one sparse
+    /// Cholesky of E + σM and Krylov-accelerated inverse iteration, flows-spec §4.2).
+    #[wasm_bindgen(js_name = setEigenMethod)]
+    pub fn set_eigen_method(&mut self, name: &str) -> Result<(), JsError> {
+        let method = match name {
+            "preconditioned" => EigenMethod::Preconditioned,
+            "direct" => EigenMethod::Krylov,
+            other => {
+                return Err(JsError::new(&format!("unknown eigensolver '{other}' (use preconditioned or direct)")))
+            }
+        };
+        let mut o = *self.inner.options();
+        o.eigen.method = method;
+        self.inner.set_options(o).map_err(err)
+    }
+
     /// One step of size `tau` in curvature space (stable for τ < 1; 0.5 is a large step). Returns
     /// the report as JSON (`willmore`, `eigen_residual`, `qc_mean`, `qc_max`, `phases` in seconds, …);
     /// on failure throws and keeps the last good mesh.
@@ -67,7 +85,8 @@ impl ConformalSurfaceFlow {
                 last = t;
             })
             .map_err(err)?;
-        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions()).unwrap_or(f64::NAN);
+        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions())
+            .unwrap_or(f64::NAN);
         let mut v: Value = serde_json::from_str(&report_json(&r, phases)).expect("own JSON");
         v["volume"] = json!(volume);
         Ok(v.to_string())
@@ -75,7 +94,8 @@ impl ConformalSurfaceFlow {
 
     /// The current state as JSON (`step`, `willmore`, `area`).
     pub fn state(&self) -> String {
-        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions()).unwrap_or(f64::NAN);
+        let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions())
+            .unwrap_or(f64::NAN);
         json!({"step": self.inner.steps(), "willmore": self.inner.willmore(), "area": self.inner.target_area(),
             "volume": volume, "qc_mean": 1.0, "qc_max": 1.0})
         .to_string()

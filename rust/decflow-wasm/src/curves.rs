@@ -2,7 +2,9 @@
 //! Float64Array `[step, energy, total_length, closure_error, turning_number, turning_number_raw,
 //! max_rel_length_change]` (see `REPORT_FIELDS`).
 
-use decflow_kernels::curves::{presets, resample, FlowError, IsometricFlow, IsometricMode, Polygon, PositionFlow, StepReport};
+use decflow_kernels::curves::{
+    presets, resample, FlowError, IsometricFlow, IsometricMode, Polygon, PositionFlow, StepReport,
+};
 use wasm_bindgen::prelude::*;
 
 fn to_points(xy: &[f64]) -> Result<Vec<[f64; 2]>, JsError> {
@@ -142,7 +144,5 @@ pub fn curve_preset(name: &str, n: usize) -> Result<Vec<f64>, JsError> {
 #[wasm_bindgen(js_name = curveFromSketch)]
 pub fn curve_from_sketch(points: &[f64], n: usize, rel_tol: f64) -> Result<Vec<f64>, JsError> {
     let pts = to_points(points)?;
-    resample::polygon_from_sketch(&pts, n, rel_tol)
-        .map(|p| flat(p.points()))
-        .map_err(|e| JsError::new(&e.to_string()))
+    resample::polygon_from_sketch(&pts, n, rel_tol).map(|p| flat(p.points())).map_err(|e| JsError::new(&e.to_string()))
 }

@@ -137,11 +137,8 @@ impl Mesh {
     #[wasm_bindgen(js_name = infoJson)]
     pub fn info_json(&self) -> String {
         let info = diagnose(&self.mesh, Some(&self.positions));
-        let loops: Vec<Value> = info
-            .boundary_loops
-            .iter()
-            .map(|l| json!({"vertices": l.vertices.len(), "closed": l.closed}))
-            .collect();
+        let loops: Vec<Value> =
+            info.boundary_loops.iter().map(|l| json!({"vertices": l.vertices.len(), "closed": l.closed})).collect();
         json!({
             "vertices": info.n_vertices,
             "edges": info.n_edges,

@@ -47,10 +47,12 @@ impl SurfaceFlow {
         if positions.len() % 3 != 0 || faces.len() % 3 != 0 {
             return Err(JsError::new("positions and faces must come in triples"));
         }
-        let lap = Laplacian::parse(laplacian)
-            .ok_or_else(|| JsError::new(&format!("unknown laplacian '{laplacian}' (cotan, umbrella, scale-umbrella)")))?;
-        let normalization = Normalization::parse(normalize)
-            .ok_or_else(|| JsError::new(&format!("unknown normalization '{normalize}' (none, center, volume, area)")))?;
+        let lap = Laplacian::parse(laplacian).ok_or_else(|| {
+            JsError::new(&format!("unknown laplacian '{laplacian}' (cotan, umbrella, scale-umbrella)"))
+        })?;
+        let normalization = Normalization::parse(normalize).ok_or_else(|| {
+            JsError::new(&format!("unknown normalization '{normalize}' (none, center, volume, area)"))
+        })?;
         let solver = match solver {
             "auto" | "" => SolverChoice::Auto,
             "direct" => SolverChoice::Direct,

@@ -1,0 +1,266 @@
+//! Smallest eigenvector of E λ = γ M_V λ **without factoring E**: LOBPCG (Knyazev 2001,
+//! "Toward the optimal preconditioned eigensolver: locally optimal block preconditioned
+//! conjugate gradient method", block size 1) preconditioned by the scalar part of E.
+//!
+//! * **Preconditioner.** Every 4×4 block of E is the left-multiplication matrix of a
+//!   quaternion q_ab ([`crate::dirac`]); its real part is
+//!   `Re q_ab = e_a·e_b/(4A_f) + A_f ρ_a ρ_b/9` summed over faces, i.e. the cotan Laplacian
+//!   plus the curvature mass term — a real symmetric |V|×|V| matrix S. T = (S + σ_T M_V)⁻¹
+//!   applied to each of the four components (S ⊗ I₄ is the part of E that does not mix
+//!   quaternion components) is spectrally close to E⁻¹ away from E's near-kernel, and S
+//!   costs 1/64 of E to factor (|V| instead of 4|V| rows, scalar instead of 4×4 blocks).
+//!   σ_T = ε_T·mean(diag S)/mean(A) with ε_T = [`PRECONDITIONER_SHIFT`] keeps T bounded for
+//!   ρ = 0 (constants are in the kernel of S).
+//! * **Iteration.** x₀ = start (the spec's λ_i = 1); then with r = Kx − θMx, w = T r, the
+//!   Rayleigh–Ritz vector of K in span{x, w, p} (M-orthonormalised twice, directions that
+//!   vanish dropped), p = its (w, p) part. θ = xᵀKx, γ = θ − σ.
+//! * **Residual.** Exactly the one of [`crate::eigen`]: ‖Kx − θMx‖/‖Mx‖ in unit-sphere
+//!   units, with Kx recomputed from x (no recurrence drift) every iteration.
+//!
+//! It is a pure function of (K, σ, M, the factored S); the caller falls back to the direct
+//! method ([`crate::eigen::smallest_eigenpair`]) when it has not converged within
+//! `max_iterations` (the step then costs what it did before).
+
+use crate::eigen::EigenResult;
+use crate::pattern::VertexPattern;
+use decflow_flows::{CholeskySolver, SolveError};
+use nalgebra_sparse::CscMatrix;
+
+/// Iterations over which the convergence rate is measured for the early stop of [`lobpcg`].
+pub const RATE_WINDOW: usize = 10;
+
+/// ε_T of the preconditioner shift (module docs).
+pub const PRECONDITIONER_SHIFT: f64 = 1e-6;
+
+/// S = the real parts of the 4×4 blocks of `k` (module docs), into `s` (the scalar matrix
+/// of `pattern`), plus σ_T·A_i on the diagonal. Returns σ_T.
+pub fn scalar_part(k: &CscMatrix<f64>, pattern: &VertexPattern, mass: &[f64], s: &mut CscMatrix<f64>) -> f64 {
+    let kv = k.values();
+    let n = pattern.n();
+    let sv = s.values_mut();
+    for b in 0..n {
+        for pos in pattern.col_ptr[b]..pattern.col_ptr[b + 1] {
+            // entry (4a, 4b) of block (a, b) = Re q_ab (left-multiplication matrix, §0.3)
+            sv[pos] = kv[pattern.block_offset(pos, b).0];
+        }
+    }
+    let (mut dsum, mut asum) = (0.0, 0.0);
+    for v in 0..n {
+        dsum += sv[pattern.diag[v]];
+        asum += mass[v];
+    }
+    let sigma = if asum > 0.0 && dsum > 0.0 { PRECONDITIONER_SHIFT * dsum / asum } else { PRECONDITIONER_SHIFT };
+    for v in 0..n {
+        sv[pattern.diag[v]] += sigma * mass[v];
+    }
+    sigma
+}
+
+/// K in quaternion form: one quaternion q_ab per entry of the scalar vertex pattern (the
+/// block of K at (a, b) is its left-multiplication matrix, [`crate::dirac`]), so that
+/// (Kλ)_a = Σ_b q_ab λ_b. A quarter of the memory traffic of the 4|V|×4|V| CSC product.
+pub struct QuaternionMatrix {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    q: Vec<[f64; 4]>,
+}
+
+impl QuaternionMatrix {
+    /// The quaternions of the block matrix `k` laid out by `pattern` ([`crate::pattern`]).
+    pub fn from_blocks(k: &CscMatrix<f64>, pattern: &VertexPattern) -> Self {
+        let kv = k.values();
+        let n = pattern.n();
+        let mut q = Vec::with_capacity(pattern.nnz());
+        for b in 0..n {
+            for pos in pattern.col_ptr[b]..pattern.col_ptr[b + 1] {
+                // column 0 of the left-multiplication matrix is (w, x, y, z) (§0.3)
+                let base = pattern.block_offset(pos, b).0;
+                q.push([kv[base], kv[base + 1], kv[base + 2], kv[base + 3]]);
+            }
+        }
+        QuaternionMatrix { col_ptr: pattern.col_ptr.clone(), row_idx: pattern.row_idx.clone(), q }
+    }
+
+    /// y = K x for interleaved 4|V| vectors (Hamilton products, flows-spec §0.3).
+    pub fn mul(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let n = self.col_ptr.len() - 1;
+        for b in 0..n {
+            let (bw, bx, by, bz) = (x[4 * b], x[4 * b + 1], x[4 * b + 2], x[4 * b + 3]);
+            for p in self.col_ptr[b]..self.col_ptr[b + 1] {
+                let [w, u0, u1, u2] = self.q[p];
+                let a = self.row_idx[p];
+                let o = &mut y[4 * a..4 * a + 4];
+                o[0] += w * bw - (u0 * bx + u1 * by + u2 * bz);
+                o[1] += w * bx + bw * u0 + (u1 * bz - u2 * by);
+                o[2] += w * by + bw * u1 + (u2 * bx - u0 * bz);
+                o[3] += w * bz + bw * u2 + (u0 * by - u1 * bx);
+            }
+        }
+    }
+}
+
+/// M-weighted inner product of two interleaved 4|V| vectors.
+fn mdot(mass: &[f64], x: &[f64], y: &[f64]) -> f64 {
+    let mut s = 0.0;
+    for (i, &m) in mass.iter().enumerate() {
+        let (a, b) = (&x[4 * i..4 * i + 4], &y[4 * i..4 * i + 4]);
+        s += m * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+    }
+    s
+}
+
+/// LOBPCG for the smallest eigenpair of K x = θ M x (module docs), K = E + σM assembled
+/// (not factored), `prec` = the factored S + σ_T M ([`scalar_part`]).
+/// Stops once the residual (unit-sphere units, scaled by `residual_scale`) is ≤
+/// `tolerance`, or after `max_iterations` preconditioner applications, or earlier when the
+/// rate of the last [`RATE_WINDOW`] iterations says the tolerance is out of reach within
+/// `max_iterations` (the result then has a residual above `tolerance`).
+///
+/// Errors: those of [`CholeskySolver::solve_in_place`]; `NonFinite` when the iterate
+/// stops being finite.
+pub fn lobpcg(
+    k: &QuaternionMatrix,
+    sigma: f64,
+    mass: &[f64],
+    prec: &mut CholeskySolver,
+    tolerance: f64,
+    max_iterations: usize,
+    residual_scale: f64,
+) -> Result<EigenResult, SolveError> {
+    let n = mass.len();
+    let len = 4 * n;
+    let nonfinite = || SolveError::NonFinite { what: "eigenvector iterate", index: 0 };
+    // x₀: λ_i = (1, 0, 0, 0) (flows-spec §4.2), M-normalised
+    let mut x = vec![0.0; len];
+    for i in 0..n {
+        x[4 * i] = 1.0;
+    }
+    let s = mdot(mass, &x, &x).sqrt();
+    x.iter_mut().for_each(|v| *v /= s);
+    let mut kx = vec![0.0; len];
+    let mut p: Option<(Vec<f64>, Vec<f64>)> = None; // (p, Kp)
+    let mut w = vec![0.0; len];
+    let mut cols = vec![0.0; len];
+    let (mut theta, mut residual, mut it);
+    it = 0usize;
+    let mut history: Vec<f64> = Vec::new(); // residual before iteration k, k = 0, 1, …
+    loop {
+        k.mul(&x, &mut kx);
+        theta = x.iter().zip(&kx).map(|(a, b)| a * b).sum::<f64>();
+        // r = Kx − θMx, residual in unit-sphere units (as crate::eigen)
+        let (mut r2, mut m2) = (0.0, 0.0);
+        for i in 0..n {
+            for c in 0..4 {
+                let q = 4 * i + c;
+                let mx = mass[i] * x[q];
+                let r = kx[q] - theta * mx;
+                w[q] = r;
+                r2 += r * r;
+                m2 += mx * mx;
+            }
+        }
+        residual = (r2.sqrt() / m2.sqrt()) * residual_scale;
+        if !residual.is_finite() {
+            return Err(nonfinite());
+        }
+        if residual <= tolerance || it >= max_iterations {
+            break;
+        }
+        // give up early when the rate of the last RATE_WINDOW iterations cannot reach the
+        // tolerance within max_iterations (the caller's direct fallback is cheaper then)
+        history.push(residual);
+        if it >= 2 * RATE_WINDOW && it % RATE_WINDOW == 0 {
+            let rate = (residual / history[it - RATE_WINDOW]).powf(1.0 / RATE_WINDOW as f64);
+            let needed = if rate < 1.0 { (tolerance / residual).ln() / rate.ln() } else { f64::INFINITY };
+            if it as f64 + needed > max_iterations as f64 {
+                break;
+            }
+        }
+        // w = T r: the four components as four right-hand sides of the scalar solve
+        for i in 0..n {
+            for c in 0..4 {
+                cols[c * n + i] = w[4 * i + c];
+            }
+        }
+        prec.solve_in_place(&mut cols, 4)?;
+        for i in 0..n {
+            for c in 0..4 {
+                w[4 * i + c] = cols[c * n + i];
+            }
+        }
+        it += 1;
+        // M-orthonormal basis [x, w, p]: w and p orthogonalised against the earlier ones
+        // twice; a direction whose norm collapses is dropped
+        let mut basis: Vec<Vec<f64>> = vec![x.clone()];
+        let mut kbasis: Vec<Vec<f64>> = vec![kx.clone()];
+        let mut candidates: Vec<(Vec<f64>, Option<Vec<f64>>)> = vec![(w.clone(), None)];
+        if let Some((pv, kp)) = p.take() {
+            candidates.push((pv, Some(kp)));
+        }
+        for (mut v, kv) in candidates {
+            let n0 = mdot(mass, &v, &v).sqrt();
+            if !(n0 > 0.0 && n0.is_finite()) {
+                continue;
+            }
+            let mut kv = match kv {
+                Some(kv) => kv,
+                None => {
+                    let mut t = vec![0.0; len];
+                    k.mul(&v, &mut t);
+                    t
+                }
+            };
+            for _pass in 0..2 {
+                for (b, kb) in basis.iter().zip(&kbasis) {
+                    let c = mdot(mass, &v, b);
+                    v.iter_mut().zip(b).for_each(|(a, y)| *a -= c * y);
+                    kv.iter_mut().zip(kb).for_each(|(a, y)| *a -= c * y);
+                }
+            }
+            let nv = mdot(mass, &v, &v).sqrt();
+            if !(nv > 1e-12 * n0 && nv.is_finite()) {
+                continue;
+            }
+            v.iter_mut().for_each(|a| *a /= nv);
+            kv.iter_mut().for_each(|a| *a /= nv);
+            basis.push(v);
+            kbasis.push(kv);
+        }
+        let m = basis.len();
+        if m == 1 {
+            break; // nothing new to search: x is as good as this preconditioner gets
+        }
+        // Rayleigh–Ritz on H = Vᵀ K V (V is M-orthonormal)
+        let mut h = nalgebra::DMatrix::<f64>::zeros(m, m);
+        for a in 0..m {
+            for b in a..m {
+                let s: f64 = basis[a].iter().zip(&kbasis[b]).map(|(u, v)| u * v).sum();
+                h[(a, b)] = s;
+                h[(b, a)] = s;
+            }
+        }
+        let eig = h.symmetric_eigen();
+        let imin = (0..m).min_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b])).expect("m ≥ 1");
+        let y = eig.eigenvectors.column(imin);
+        // p = the (w, p) part of the Ritz vector, x = Ritz vector
+        let mut pv = vec![0.0; len];
+        let mut kp = vec![0.0; len];
+        for a in 1..m {
+            let ya = y[a];
+            pv.iter_mut().zip(&basis[a]).for_each(|(u, v)| *u += ya * v);
+            kp.iter_mut().zip(&kbasis[a]).for_each(|(u, v)| *u += ya * v);
+        }
+        let y0 = y[0];
+        for q in 0..len {
+            x[q] = y0 * basis[0][q] + pv[q];
+        }
+        let nx = mdot(mass, &x, &x).sqrt();
+        if !(nx > 0.0 && nx.is_finite()) {
+            return Err(nonfinite());
+        }
+        x.iter_mut().for_each(|a| *a /= nx);
+        p = Some((pv, kp));
+    }
+    Ok(EigenResult { lambda: x, eigenvalue: theta - sigma, residual, iterations: it })
+}
