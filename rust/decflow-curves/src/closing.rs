@@ -142,7 +142,16 @@ impl Chain {
     /// step (`cos Δ`, `sin Δ` by their Taylor series for |Δ| ≤ 0.05, to full precision). The
     /// lengths stay exact up to a few ulps; the state φ is exact.
     #[allow(clippy::too_many_arguments)]
-    fn eval_rotated(&mut self, old: &Chain, phi: &[f64], new_phi: &mut Vec<f64>, mu: [f64; 3], alpha: f64, dual: &[f64], gamma0: V2) {
+    fn eval_rotated(
+        &mut self,
+        old: &Chain,
+        phi: &[f64],
+        new_phi: &mut Vec<f64>,
+        mu: [f64; 3],
+        alpha: f64,
+        dual: &[f64],
+        gamma0: V2,
+    ) {
         let n = phi.len();
         self.t.resize(n, [0.0; 2]);
         self.pts.resize(n, [0.0; 2]);
@@ -235,7 +244,9 @@ pub(crate) fn close_curvature_into(
     let mut iterations = 0;
     while res > target && iterations < max_iter {
         iterations += 1;
-        let Some(mu) = solve3(chain.gram(w_all), [0.0, -chain.c[0], -chain.c[1]]) else { break };
+        let Some(mu) = solve3(chain.gram(w_all), [0.0, -chain.c[0], -chain.c[1]]) else {
+            break;
+        };
         let mut alpha = 1.0;
         let mut improved = false;
         for _ in 0..20 {
@@ -264,7 +275,8 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
         return crate::trig::sin_cos(x);
     }
     let x2 = x * x;
-    let s = x * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
+    let s = x
+        * (1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0) * (1.0 - x2 * (1.0 / 42.0) * (1.0 - x2 * (1.0 / 72.0)))));
     let c = 1.0 - x2 * 0.5 * (1.0 - x2 * (1.0 / 12.0) * (1.0 - x2 * (1.0 / 30.0) * (1.0 - x2 * (1.0 / 56.0))));
     (s, c)
 }

@@ -28,10 +28,9 @@ impl fmt::Display for PolygonError {
             PolygonError::ZeroLength => {
                 write!(f, "the curve has zero length: all points are the same")
             }
-            PolygonError::TooFewPoints { distinct } => write!(
-                f,
-                "a closed polygon needs at least 3 distinct points, but only {distinct} were given"
-            ),
+            PolygonError::TooFewPoints { distinct } => {
+                write!(f, "a closed polygon needs at least 3 distinct points, but only {distinct} were given")
+            }
             PolygonError::CoincidentConsecutive { index } => write!(
                 f,
                 "points {index} and the next one coincide (edge {index} has zero length); remove duplicate points first"
@@ -71,10 +70,9 @@ impl fmt::Display for FlowError {
             FlowError::InvalidTimeStep { tau } => {
                 write!(f, "the time step must be a positive finite number (got {tau})")
             }
-            FlowError::NonFinite => write!(
-                f,
-                "the step produced NaN or infinite values (blow-up); reduce the time step"
-            ),
+            FlowError::NonFinite => {
+                write!(f, "the step produced NaN or infinite values (blow-up); reduce the time step")
+            }
             FlowError::EnergyIncrease { before, after } => write!(
                 f,
                 "the energy increased from {before:.6e} to {after:.6e}: the time step is above the stable limit"

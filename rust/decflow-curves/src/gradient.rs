@@ -35,9 +35,7 @@ pub fn energy_and_gradient(points: &[V2]) -> (f64, Vec<V2>) {
         })
         .collect();
     // §1 step 3: edge k pulls on γ_{k+1} with +term and on γ_k with −term.
-    let grad = (0..n)
-        .map(|j| sub(edge_term[(j + n - 1) % n], edge_term[j]))
-        .collect();
+    let grad = (0..n).map(|j| sub(edge_term[(j + n - 1) % n], edge_term[j])).collect();
     (energy, grad)
 }
 

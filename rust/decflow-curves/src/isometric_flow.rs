@@ -11,8 +11,8 @@ use crate::error::FlowError;
 use crate::poisson::poisson_positions;
 use crate::polygon::{validate, Polygon};
 use crate::quantities::{
-    centroid, dual_lengths, energy_from_angles, exterior_angles, max_relative_change, turning_angle,
-    turning_number, TurningNumber,
+    centroid, dual_lengths, energy_from_angles, exterior_angles, max_relative_change, turning_angle, turning_number,
+    TurningNumber,
 };
 use crate::reconstruct::{tangent_angles, tangents};
 use crate::report::{FlowLimits, StepReport};
@@ -282,8 +282,14 @@ impl IsometricFlow {
             IsometricMode::ConstrainedClosed => {
                 sc.chain.eval::<true>(theta0, &sc.phi, &self.lengths, &self.dual, gamma0);
                 let r = close_curvature_into(
-                    &mut sc.phi, &mut sc.chain, &mut sc.closer, &self.lengths, &self.dual,
-                    gamma0, 1e-15 * total, 12,
+                    &mut sc.phi,
+                    &mut sc.chain,
+                    &mut sc.closer,
+                    &self.lengths,
+                    &self.dual,
+                    gamma0,
+                    1e-15 * total,
+                    12,
                 );
                 if r.residual.is_nan() || r.residual > CLOSURE_FAIL_REL * total {
                     return Err(FlowError::ClosureFailed { residual: r.residual / total });

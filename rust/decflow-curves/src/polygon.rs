@@ -52,15 +52,10 @@ pub fn validate(points: &[V2]) -> Result<(), PolygonError> {
     }
     // Collinearity: the line through γ_0 and the point farthest from it.
     let p0 = points[0];
-    let far = points
-        .iter()
-        .map(|p| sub(*p, p0))
-        .fold([0.0, 0.0], |best, d| if norm(d) > norm(best) { d } else { best });
+    let far =
+        points.iter().map(|p| sub(*p, p0)).fold([0.0, 0.0], |best, d| if norm(d) > norm(best) { d } else { best });
     let diam = norm(far);
-    let max_off = points
-        .iter()
-        .map(|p| (cross(far, sub(*p, p0)) / diam).abs())
-        .fold(0.0, f64::max);
+    let max_off = points.iter().map(|p| (cross(far, sub(*p, p0)) / diam).abs()).fold(0.0, f64::max);
     if max_off <= COLLINEAR_REL_TOL * diam {
         return Err(PolygonError::Collinear);
     }

@@ -9,8 +9,8 @@
 //! (within an ulp).
 
 use crate::error::FlowError;
-use crate::polygon::{validate, COINCIDENT_REL_TOL, COLLINEAR_REL_TOL};
 use crate::polygon::Polygon;
+use crate::polygon::{validate, COINCIDENT_REL_TOL, COLLINEAR_REL_TOL};
 use crate::quantities::{turning_angle, TurningNumber};
 use crate::report::{FlowLimits, StepReport};
 use crate::stability::{estimate_tau_max, TauMaxEstimate};

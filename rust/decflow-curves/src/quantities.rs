@@ -94,9 +94,5 @@ pub fn centroid(points: &[V2]) -> V2 {
 
 /// Maximum relative change `max_k |ℓ_k − ℓ⁰_k| / ℓ⁰_k` between two lists of edge lengths.
 pub fn max_relative_change(lengths: &[f64], initial: &[f64]) -> f64 {
-    lengths
-        .iter()
-        .zip(initial)
-        .map(|(l, l0)| ((l - l0) / l0).abs())
-        .fold(0.0, f64::max)
+    lengths.iter().zip(initial).map(|(l, l0)| ((l - l0) / l0).abs()).fold(0.0, f64::max)
 }

@@ -63,11 +63,7 @@ impl FlowLimits {
             return Err(FlowError::EnergyIncrease { before: energy_before, after: energy_after });
         }
         if length > self.max_length_factor * initial_length {
-            return Err(FlowError::LengthExplosion {
-                length,
-                initial: initial_length,
-                factor: self.max_length_factor,
-            });
+            return Err(FlowError::LengthExplosion { length, initial: initial_length, factor: self.max_length_factor });
         }
         Ok(())
     }

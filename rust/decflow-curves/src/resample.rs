@@ -30,7 +30,9 @@ pub fn remove_near_duplicates(points: &[V2], rel_tol: f64) -> Result<Vec<V2>, Po
     if !(rel_tol >= 0.0 && rel_tol.is_finite()) {
         return Err(PolygonError::InvalidParameter("the tolerance must be finite and ≥ 0"));
     }
-    let Some(&first) = points.first() else { return Ok(Vec::new()) };
+    let Some(&first) = points.first() else {
+        return Ok(Vec::new());
+    };
     let tol = rel_tol * closed_length(points);
     let mut out = vec![first];
     for &p in &points[1..] {

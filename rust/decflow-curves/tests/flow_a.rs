@@ -192,10 +192,10 @@ fn blow_up_keeps_last_good_state() {
     let mut flow = PositionFlow::new(&poly);
     let before = flow.points().to_vec();
     let err = flow.step(1e3).unwrap_err();
-    assert!(matches!(
-        err,
-        FlowError::EnergyIncrease { .. } | FlowError::LengthExplosion { .. } | FlowError::Degenerate(_)
-    ), "{err}");
+    assert!(
+        matches!(err, FlowError::EnergyIncrease { .. } | FlowError::LengthExplosion { .. } | FlowError::Degenerate(_)),
+        "{err}"
+    );
     assert_eq!(flow.points(), &before[..]);
     assert_eq!(flow.report().step, 0);
     assert!(matches!(flow.step(-1.0), Err(FlowError::InvalidTimeStep { .. })));

@@ -215,10 +215,7 @@ fn stability_limit_is_one_at_every_resolution() {
 /// steps at τ = 0.2, measured on the reconstructed closed polygon.
 #[test]
 fn whitney_graustein_turning_numbers_are_kept() {
-    for (poly, k) in [
-        (presets::figure_eight(96).unwrap(), 0),
-        (presets::doubly_wound(120, 0.4).unwrap(), 2),
-    ] {
+    for (poly, k) in [(presets::figure_eight(96).unwrap(), 0), (presets::doubly_wound(120, 0.4).unwrap(), 2)] {
         assert_eq!(poly.turning_number().rounded, k);
         let mut flow = IsometricFlow::new(&poly, ConstrainedClosed);
         let e0 = flow.energy();

@@ -25,8 +25,14 @@ fn degenerate_inputs_give_the_right_errors() {
     assert_eq!(e(vec![[0., 0.], [1., 1e-15], [2., 0.]]), Collinear);
     assert!(Polygon::new(vec![[0., 0.], [1., 0.], [0., 1.]]).is_ok());
     // Messages are readable sentences.
-    for err in [TooFewPoints { distinct: 2 }, ZeroLength, NonFinite { index: 1 }, Collinear,
-                CoincidentConsecutive { index: 4 }, InvalidParameter("x")] {
+    for err in [
+        TooFewPoints { distinct: 2 },
+        ZeroLength,
+        NonFinite { index: 1 },
+        Collinear,
+        CoincidentConsecutive { index: 4 },
+        InvalidParameter("x"),
+    ] {
         let msg = err.to_string();
         assert!(msg.len() > 15, "{msg}");
     }
@@ -110,9 +116,7 @@ fn presets_have_the_expected_turning_numbers() {
 
 #[test]
 fn near_duplicates_are_removed() {
-    let pts = vec![
-        [0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0 + 1e-9, 0.0], [1.0, 1.0], [0.0, 1.0], [1e-10, 0.0],
-    ];
+    let pts = vec![[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0 + 1e-9, 0.0], [1.0, 1.0], [0.0, 1.0], [1e-10, 0.0]];
     let clean = remove_near_duplicates(&pts, 1e-6).unwrap();
     assert_eq!(clean, vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
     let exact = remove_near_duplicates(&pts, 0.0).unwrap();
@@ -149,7 +153,10 @@ fn resampling_gives_equal_arc_spacing() {
     let poly = polygon_from_sketch(&sketch, 64, 1e-4).unwrap();
     assert_eq!(poly.len(), 64);
     assert_eq!(poly.turning_number().rounded, 1);
-    assert_eq!(resample_closed(&square, 2).unwrap_err(), PolygonError::InvalidParameter("resampling needs at least 3 points"));
+    assert_eq!(
+        resample_closed(&square, 2).unwrap_err(),
+        PolygonError::InvalidParameter("resampling needs at least 3 points")
+    );
     assert_eq!(resample_closed(&[[1.0, 1.0]; 3], 10).unwrap_err(), PolygonError::ZeroLength);
     assert_eq!(polygon_from_sketch(&[[0., 0.], [1., 0.], [2., 0.]], 10, 1e-3).unwrap_err(), PolygonError::Collinear);
 }

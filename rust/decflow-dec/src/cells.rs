@@ -18,11 +18,7 @@ pub trait CellComplex {
     /// ∂ₖ as an exact integer matrix n_{k−1} × n_k (duplicates summed).
     fn boundary_matrix(&self, k: usize) -> IntMatrix {
         if k == 0 || k > self.top_dim() {
-            return IntMatrix::from_triplets(
-                self.cell_count(k.saturating_sub(1)),
-                self.cell_count(k),
-                &[],
-            );
+            return IntMatrix::from_triplets(self.cell_count(k.saturating_sub(1)), self.cell_count(k), &[]);
         }
         let mut t = Vec::new();
         for i in 0..self.cell_count(k) {

@@ -81,9 +81,7 @@ macro_rules! impl_d {
                 check_len(self.values.len(), cx, $k);
                 let n = if $k1 > cx.top_dim() { 0 } else { cx.cell_count($k1) };
                 let values = (0..n)
-                    .map(|i| {
-                        cx.facets_of($k1, i).iter().map(|&(f, s)| s as f64 * self.values[f]).sum()
-                    })
+                    .map(|i| cx.facets_of($k1, i).iter().map(|&(f, s)| s as f64 * self.values[f]).sum())
                     .collect();
                 Cochain { values }
             }

@@ -159,7 +159,11 @@ pub fn diagnose(mesh: &TriangleMesh, positions: Option<&[[f64; 3]]>) -> MeshInfo
         for &f in ef {
             for &(e2, s) in &mesh.face_edges()[f as usize] {
                 if e2 as usize == e {
-                    if s > 0 { plus += 1 } else { minus += 1 }
+                    if s > 0 {
+                        plus += 1
+                    } else {
+                        minus += 1
+                    }
                 }
             }
         }

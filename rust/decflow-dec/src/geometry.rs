@@ -75,18 +75,18 @@ pub fn cot_between(u: [f64; 3], v: [f64; 3]) -> f64 {
         return 0.0;
     }
     let r = dot(u, v) / c.max(COT_EPS * scale);
-    if r.is_finite() { r } else { 0.0 }
+    if r.is_finite() {
+        r
+    } else {
+        0.0
+    }
 }
 
 /// Cotangents of the three corner angles of face f, `[cot at i, cot at j, cot at k]`
 /// (the angle at corner n is opposite halfedge n+1: corner i is opposite j→k).
 fn face_cots(p: &[[f64; 3]], f: [u32; 3]) -> [f64; 3] {
     let [a, b, c] = [p[f[0] as usize], p[f[1] as usize], p[f[2] as usize]];
-    [
-        cot_between(sub(b, a), sub(c, a)),
-        cot_between(sub(c, b), sub(a, b)),
-        cot_between(sub(a, c), sub(b, c)),
-    ]
+    [cot_between(sub(b, a), sub(c, a)), cot_between(sub(c, b), sub(a, b)), cot_between(sub(a, c), sub(b, c))]
 }
 
 /// Per-face corner cotangents (see [`cot_between`] for clamping).
@@ -129,7 +129,11 @@ pub fn face_normals(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<Vec<[
 
 fn normalize_or_zero(n: [f64; 3]) -> [f64; 3] {
     let l = norm(n);
-    if l > 0.0 && l.is_finite() { [n[0] / l, n[1] / l, n[2] / l] } else { [0.0; 3] }
+    if l > 0.0 && l.is_finite() {
+        [n[0] / l, n[1] / l, n[2] / l]
+    } else {
+        [0.0; 3]
+    }
 }
 
 /// Area-weighted unit vertex normals: normalize(Σ_{f∋i} A_f n_f) (= Σ of the face
@@ -204,11 +208,7 @@ pub fn total_area(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<f64, Ge
 pub fn enclosed_volume(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<f64, GeometryError> {
     validate(mesh, positions)?;
     let p = positions;
-    Ok(mesh
-        .faces()
-        .iter()
-        .map(|&f| dot(p[f[0] as usize], cross(p[f[1] as usize], p[f[2] as usize])))
-        .sum::<f64>()
+    Ok(mesh.faces().iter().map(|&f| dot(p[f[0] as usize], cross(p[f[1] as usize], p[f[2] as usize]))).sum::<f64>()
         / 6.0)
 }
 
@@ -217,11 +217,7 @@ pub fn enclosed_volume(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<f6
 /// Errors: those of [`validate`].
 pub fn edge_lengths(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<Vec<f64>, GeometryError> {
     validate(mesh, positions)?;
-    Ok(mesh
-        .edges()
-        .iter()
-        .map(|&[t, h]| norm(sub(positions[h as usize], positions[t as usize])))
-        .collect())
+    Ok(mesh.edges().iter().map(|&[t, h]| norm(sub(positions[h as usize], positions[t as usize]))).collect())
 }
 
 /// Mean edge length h (0 for a mesh without edges).
@@ -243,7 +239,11 @@ pub fn safe_reciprocals(x: &[f64]) -> Vec<f64> {
         .map(|&v| {
             let m = v.abs().max(floor);
             let r = if v < 0.0 { -1.0 / m } else { 1.0 / m };
-            if r.is_finite() { r } else { 0.0 }
+            if r.is_finite() {
+                r
+            } else {
+                0.0
+            }
         })
         .collect()
 }

@@ -85,8 +85,7 @@ impl IntMatrix {
     }
     /// The transpose (dₖ = ∂ₖ₊₁ᵀ, [conv §3]).
     pub fn transpose(&self) -> IntMatrix {
-        let t: Vec<(usize, usize, i32)> =
-            self.triplets().into_iter().map(|(r, c, v)| (c, r, v)).collect();
+        let t: Vec<(usize, usize, i32)> = self.triplets().into_iter().map(|(r, c, v)| (c, r, v)).collect();
         IntMatrix::from_triplets(self.ncols, self.nrows, &t)
     }
     /// Product `self · other` (exact integer arithmetic); used to check d∘d = 0.

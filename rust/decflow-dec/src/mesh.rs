@@ -33,10 +33,9 @@ pub enum MeshError {
 impl fmt::Display for MeshError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            MeshError::VertexOutOfRange { face, vertex, n_vertices } => write!(
-                f,
-                "face {face} uses vertex {vertex} but the mesh has {n_vertices} vertices"
-            ),
+            MeshError::VertexOutOfRange { face, vertex, n_vertices } => {
+                write!(f, "face {face} uses vertex {vertex} but the mesh has {n_vertices} vertices")
+            }
             MeshError::TooLarge => write!(f, "mesh too large for 32-bit indices"),
         }
     }
@@ -170,16 +169,9 @@ impl TriangleMesh {
 
     fn conn(&self) -> &Connectivity {
         self.cache.get_or_init(|| {
-            let vf = self
-                .faces
-                .iter()
-                .enumerate()
-                .flat_map(|(fi, f)| f.iter().map(move |&v| (v, fi as u32)));
-            let ef = self
-                .face_edges
-                .iter()
-                .enumerate()
-                .flat_map(|(fi, fe)| fe.iter().map(move |&(e, _)| (e, fi as u32)));
+            let vf = self.faces.iter().enumerate().flat_map(|(fi, f)| f.iter().map(move |&v| (v, fi as u32)));
+            let ef =
+                self.face_edges.iter().enumerate().flat_map(|(fi, fe)| fe.iter().map(move |&(e, _)| (e, fi as u32)));
             let ve = self.edges.iter().enumerate().flat_map(|(ei, &[t, h])| {
                 let second = if t != h { Some((h, ei as u32)) } else { None };
                 std::iter::once((t, ei as u32)).chain(second)
@@ -189,11 +181,7 @@ impl TriangleMesh {
             dedup_lists(&mut edge_faces);
             let mut vertex_faces = Adjacency::build(self.n_vertices, vf);
             dedup_lists(&mut vertex_faces);
-            Connectivity {
-                vertex_faces,
-                edge_faces,
-                vertex_edges: Adjacency::build(self.n_vertices, ve),
-            }
+            Connectivity { vertex_faces, edge_faces, vertex_edges: Adjacency::build(self.n_vertices, ve) }
         })
     }
     /// Faces containing vertex `v` (each once, increasing). Cached.

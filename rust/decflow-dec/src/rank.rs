@@ -241,7 +241,9 @@ pub fn rank_general(m: &IntMatrix) -> usize {
             }
         }
         loop {
-            let Some(&(low, val)) = work.last() else { break };
+            let Some(&(low, val)) = work.last() else {
+                break;
+            };
             let q = pivot_of_row[low as usize];
             if q == u32::MAX {
                 let inv = inv_mod(val);

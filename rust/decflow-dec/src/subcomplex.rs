@@ -41,8 +41,7 @@ impl SimplexSet {
         self.cells.get(k).map_or(&[], |v| v.as_slice())
     }
     fn masks(&self, cx: &impl CellComplex) -> Result<Vec<Vec<bool>>, SubsetError> {
-        let mut m: Vec<Vec<bool>> =
-            (0..=cx.top_dim()).map(|k| vec![false; cx.cell_count(k)]).collect();
+        let mut m: Vec<Vec<bool>> = (0..=cx.top_dim()).map(|k| vec![false; cx.cell_count(k)]).collect();
         for (k, list) in self.cells.iter().enumerate() {
             for &i in list {
                 if k > cx.top_dim() || i >= cx.cell_count(k) {
@@ -55,10 +54,7 @@ impl SimplexSet {
     }
     fn from_masks(m: &[Vec<bool>]) -> Self {
         SimplexSet {
-            cells: m
-                .iter()
-                .map(|v| v.iter().enumerate().filter(|(_, &b)| b).map(|(i, _)| i).collect())
-                .collect(),
+            cells: m.iter().map(|v| v.iter().enumerate().filter(|(_, &b)| b).map(|(i, _)| i).collect()).collect(),
         }
     }
 }
@@ -117,11 +113,7 @@ pub fn link(cx: &impl CellComplex, s: &SimplexSet) -> Result<SimplexSet, SubsetE
     let m = s.masks(cx)?;
     let a = closure_masks(cx, star_masks(cx, m.clone()));
     let b = star_masks(cx, closure_masks(cx, m));
-    let d: Vec<Vec<bool>> = a
-        .iter()
-        .zip(&b)
-        .map(|(x, y)| x.iter().zip(y).map(|(&p, &q)| p && !q).collect())
-        .collect();
+    let d: Vec<Vec<bool>> = a.iter().zip(&b).map(|(x, y)| x.iter().zip(y).map(|(&p, &q)| p && !q).collect()).collect();
     Ok(SimplexSet::from_masks(&d))
 }
 
@@ -149,7 +141,9 @@ pub fn is_pure_complex(cx: &impl CellComplex, s: &SimplexSet) -> Result<Option<u
 /// ∂S of a pure complex; `Ok(None)` if S is not a pure complex.
 /// Errors: [`SubsetError::OutOfRange`].
 pub fn boundary(cx: &impl CellComplex, s: &SimplexSet) -> Result<Option<SimplexSet>, SubsetError> {
-    let Some(k) = is_pure_complex(cx, s)? else { return Ok(None) };
+    let Some(k) = is_pure_complex(cx, s)? else {
+        return Ok(None);
+    };
     let m = s.masks(cx)?;
     let mut out: Vec<Vec<bool>> = m.iter().map(|v| vec![false; v.len()]).collect();
     if k > 0 {

@@ -19,14 +19,24 @@ fn usizes(v: &Value) -> Vec<usize> {
 }
 
 fn mesh_of(v: &Value) -> (TriangleMesh, Vec<[f64; 3]>) {
-    let p: Vec<[f64; 3]> = v["positions"].as_array().unwrap().iter().map(|q| {
-        let q = f64s(q);
-        [q[0], q[1], q[2]]
-    }).collect();
-    let f: Vec<[u32; 3]> = v["faces"].as_array().unwrap().iter().map(|q| {
-        let q = usizes(q);
-        [q[0] as u32, q[1] as u32, q[2] as u32]
-    }).collect();
+    let p: Vec<[f64; 3]> = v["positions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|q| {
+            let q = f64s(q);
+            [q[0], q[1], q[2]]
+        })
+        .collect();
+    let f: Vec<[u32; 3]> = v["faces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|q| {
+            let q = usizes(q);
+            [q[0] as u32, q[1] as u32, q[2] as u32]
+        })
+        .collect();
     (TriangleMesh::new(p.len(), f).unwrap(), p)
 }
 
@@ -52,10 +62,15 @@ fn l2(a: &[f64], b: &[f64]) -> f64 {
 }
 
 fn triplets_int(v: &Value) -> Vec<(usize, usize, i32)> {
-    let mut t: Vec<_> = v.as_array().unwrap().iter().map(|q| {
-        let q = q.as_array().unwrap();
-        (q[0].as_u64().unwrap() as usize, q[1].as_u64().unwrap() as usize, q[2].as_f64().unwrap() as i32)
-    }).collect();
+    let mut t: Vec<_> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|q| {
+            let q = q.as_array().unwrap();
+            (q[0].as_u64().unwrap() as usize, q[1].as_u64().unwrap() as usize, q[2].as_f64().unwrap() as i32)
+        })
+        .collect();
     t.sort();
     t
 }
@@ -83,16 +98,21 @@ fn check_laplacian(m: &TriangleMesh, p: &[[f64; 3]], expected: &Value) {
     };
     let n = m.n_vertices();
     let got = dense(n, &mut l.triplet_iter().map(|(i, j, &v)| (i, j, v)));
-    let want = dense(n, &mut expected.as_array().unwrap().iter().map(|q| {
-        let q = q.as_array().unwrap();
-        (q[0].as_u64().unwrap() as usize, q[1].as_u64().unwrap() as usize, q[2].as_f64().unwrap())
-    }));
+    let want = dense(
+        n,
+        &mut expected.as_array().unwrap().iter().map(|q| {
+            let q = q.as_array().unwrap();
+            (q[0].as_u64().unwrap() as usize, q[1].as_u64().unwrap() as usize, q[2].as_f64().unwrap())
+        }),
+    );
     assert!(l2(&got, &want) < 1e-6, "cotan Laplacian differs by {}", l2(&got, &want));
 }
 
 #[test]
 fn double_torus_upstream_values() {
-    let Some(v) = fixture("dec_double_torus.json") else { return };
+    let Some(v) = fixture("dec_double_torus.json") else {
+        return;
+    };
     let (m, p) = mesh_of(&v);
     assert_eq!((m.n_vertices(), m.n_edges(), m.n_faces()), (3070, 9216, 6144));
     check_numbering(&m, &v);
@@ -118,7 +138,9 @@ fn double_torus_upstream_values() {
 
 #[test]
 fn small_disk_derived_values() {
-    let Some(v) = fixture("small_disk_derived.json") else { return };
+    let Some(v) = fixture("small_disk_derived.json") else {
+        return;
+    };
     let (m, p) = mesh_of(&v);
     check_numbering(&m, &v);
     assert!(l2(&hodge::star0_diag(&m, &p, hodge::DualArea::Barycentric).unwrap(), &f64s(&v["hodge0_diag"])) < 1e-6);
@@ -135,7 +157,9 @@ fn small_disk_derived_values() {
 
 #[test]
 fn tiny_analytic_cases() {
-    let Some(v) = fixture("tiny_analytic.json") else { return };
+    let Some(v) = fixture("tiny_analytic.json") else {
+        return;
+    };
     for case in v["cases"].as_array().unwrap() {
         let name = case["name"].as_str().unwrap();
         let (m, p) = mesh_of(case);
@@ -159,7 +183,9 @@ fn set_of(v: &Value) -> SimplexSet {
 
 #[test]
 fn simplicial_complex_operator_cases() {
-    let Some(v) = fixture("simplicial_complex_operators.json") else { return };
+    let Some(v) = fixture("simplicial_complex_operators.json") else {
+        return;
+    };
     let (m, _) = mesh_of(&v);
     check_numbering(&m, &v);
     let cases = v["cases"].as_array().unwrap();

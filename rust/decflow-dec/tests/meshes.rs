@@ -20,7 +20,9 @@ fn all_finite(v: &[f64]) -> bool {
 
 #[test]
 fn every_mesh_loads_and_operators_are_finite() {
-    let Some(dir) = common::shared_sub("meshes") else { return };
+    let Some(dir) = common::shared_sub("meshes") else {
+        return;
+    };
     let mut n = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
@@ -70,7 +72,9 @@ fn closed_genus_zero_meshes() {
 
 #[test]
 fn rocker_arm_is_a_torus() {
-    let Some((m, _, i)) = load("rocker-arm.obj") else { return };
+    let Some((m, _, i)) = load("rocker-arm.obj") else {
+        return;
+    };
     assert_eq!((m.n_vertices(), m.n_faces()), (10044, 20088));
     assert_eq!(i.betti, [1, 2, 1]);
     assert_eq!(i.euler_characteristic, 0);
@@ -79,7 +83,9 @@ fn rocker_arm_is_a_torus() {
 
 #[test]
 fn cow_closed_but_chi_one() {
-    let Some((m, _, i)) = load("cow.obj") else { return };
+    let Some((m, _, i)) = load("cow.obj") else {
+        return;
+    };
     assert_eq!((m.n_vertices(), m.n_faces()), (2903, 5804));
     assert!(i.closed && i.consistently_oriented);
     assert_eq!(i.euler_characteristic, 1);
@@ -90,7 +96,9 @@ fn cow_closed_but_chi_one() {
 
 #[test]
 fn beetle_alt_boundaries() {
-    let Some((_, _, i)) = load("beetle-alt.obj") else { return };
+    let Some((_, _, i)) = load("beetle-alt.obj") else {
+        return;
+    };
     assert_eq!(i.boundary_loops.len(), 11);
     assert!(i.boundary_loops.iter().all(|l| l.closed && l.vertices.len() == l.edges.len()));
     assert_eq!(i.euler_characteristic, -9);
@@ -99,7 +107,9 @@ fn beetle_alt_boundaries() {
 
 #[test]
 fn ogre_components_and_loops() {
-    let Some((m, _, i)) = load("ogre.obj") else { return };
+    let Some((m, _, i)) = load("ogre.obj") else {
+        return;
+    };
     assert_eq!((m.n_vertices(), m.n_faces()), (62194, 124008));
     assert_eq!(i.components.len(), 44);
     assert_eq!(i.boundary_loops.len(), 12);
@@ -108,7 +118,9 @@ fn ogre_components_and_loops() {
 
 #[test]
 fn stanford_bunny_raw_scan() {
-    let Some((m, _, i)) = load("stanford-bunny.obj") else { return };
+    let Some((m, _, i)) = load("stanford-bunny.obj") else {
+        return;
+    };
     assert_eq!((m.n_vertices(), m.n_faces()), (35947, 69451));
     assert_eq!(i.unreferenced_vertices.len(), 1113);
     assert_eq!(i.boundary_loops.len(), 5);
@@ -117,7 +129,9 @@ fn stanford_bunny_raw_scan() {
 
 #[test]
 fn beast_defects() {
-    let Some((m, _, i)) = load("beast.obj") else { return };
+    let Some((m, _, i)) = load("beast.obj") else {
+        return;
+    };
     assert_eq!((m.n_vertices(), m.n_faces()), (32311, 64618));
     assert_eq!(i.non_manifold_edges.len(), 2);
     assert_eq!(i.duplicate_faces.len(), 2);
@@ -126,7 +140,9 @@ fn beast_defects() {
 
 #[test]
 fn suzanne_defects() {
-    let Some((_, _, i)) = load("suzanne.obj") else { return };
+    let Some((_, _, i)) = load("suzanne.obj") else {
+        return;
+    };
     assert_eq!(i.components.len(), 3);
     assert_eq!(i.boundary_loops.len(), 4);
     assert_eq!(i.non_manifold_edges.len(), 1);
@@ -135,7 +151,9 @@ fn suzanne_defects() {
 
 #[test]
 fn teapot_touching_loops() {
-    let Some((m, _, i)) = load("teapot.obj") else { return };
+    let Some((m, _, i)) = load("teapot.obj") else {
+        return;
+    };
     assert_eq!(i.components.len(), 4);
     // SOURCES.md: loops touch at 31 vertices — the vertices where exactly two boundary
     // arcs cross (4 boundary edges); a few more carry 6 or 8 boundary edges.
@@ -154,14 +172,18 @@ fn teapot_touching_loops() {
 
 #[test]
 fn beetle_non_manifold() {
-    let Some((_, _, i)) = load("beetle.obj") else { return };
+    let Some((_, _, i)) = load("beetle.obj") else {
+        return;
+    };
     assert_eq!(i.non_manifold_edges.len(), 47);
     assert_eq!(i.components.len(), 2);
 }
 
 #[test]
 fn woody_one_loop() {
-    let Some((_, _, i)) = load("woody.obj") else { return };
+    let Some((_, _, i)) = load("woody.obj") else {
+        return;
+    };
     assert_eq!(i.boundary_loops.len(), 1);
     assert!(i.boundary_loops[0].closed);
 }

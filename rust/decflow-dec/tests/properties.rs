@@ -223,7 +223,9 @@ fn betti_of_generated_complexes() {
     }
     let u = complexes::torus(4, 4).unwrap().disjoint_union(&complexes::klein_bottle(4, 5).unwrap());
     expect_betti(&u, &[2, 3, 1], "torus ⊔ Klein");
-    let u = complexes::projective_plane(1).disjoint_union(&complexes::octahedron()).disjoint_union(&complexes::torus(3, 3).unwrap());
+    let u = complexes::projective_plane(1)
+        .disjoint_union(&complexes::octahedron())
+        .disjoint_union(&complexes::torus(3, 3).unwrap());
     expect_betti(&u, &[3, 2, 2], "RP² ⊔ S² ⊔ T²");
     let u = complexes::ball(2).disjoint_union(&complexes::sphere(3).unwrap());
     expect_betti(&u, &[2, 0, 0, 1], "B³ ⊔ S³");

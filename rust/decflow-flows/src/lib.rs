@@ -22,7 +22,5 @@ pub mod examples;
 pub mod mcf;
 pub mod solve;
 
-pub use mcf::{
-    FlowError, ImplicitMcf, Laplacian, McfOptions, McfStepReport, Normalization, Phase,
-};
+pub use mcf::{FlowError, ImplicitMcf, Laplacian, McfOptions, McfStepReport, Normalization, Phase};
 pub use solve::{CholeskySolver, Pcg, PcgOptions, SolveError, SolverChoice, SolverKind};

@@ -107,8 +107,12 @@ fn shared_meshes_with_boundary_components_and_defects_flow_without_nan() {
     // woody: one boundary loop; teapot: 4 open components, touching boundary loops;
     // suzanne: 3 components, non-manifold edge, duplicate face; stanford-bunny: 1113
     // unreferenced vertices, 5 boundary loops; ogre: 62k V, 44 components
-    for (name, steps) in [("woody.obj", 3), ("teapot.obj", 3), ("suzanne.obj", 3), ("stanford-bunny.obj", 2), ("ogre.obj", 2)] {
-        let Some((mesh, p)) = read_mesh(name) else { continue };
+    for (name, steps) in
+        [("woody.obj", 3), ("teapot.obj", 3), ("suzanne.obj", 3), ("stanford-bunny.obj", 2), ("ogre.obj", 2)]
+    {
+        let Some((mesh, p)) = read_mesh(name) else {
+            continue;
+        };
         let info = decflow_dec::diagnostics::diagnose(&mesh, Some(&p));
         let unref = info.unreferenced_vertices.clone();
         let laps: &[Laplacian] = if p.len() > 20_000 { &[Laplacian::Cotan] } else { &Laplacian::ALL };

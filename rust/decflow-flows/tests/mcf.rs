@@ -48,10 +48,9 @@ fn operators_are_symmetric_with_zero_row_sums_positive_mass_and_match_decflow_de
         assert!(m.iter().all(|&a| a > 0.0), "{lap:?} mass not positive");
         // the same values as decflow-dec's operators
         let (refl, refm) = match lap {
-            Laplacian::Cotan => (
-                declap::cotan_laplacian(&mesh, &p).unwrap(),
-                geometry::barycentric_vertex_areas(&mesh, &p).unwrap(),
-            ),
+            Laplacian::Cotan => {
+                (declap::cotan_laplacian(&mesh, &p).unwrap(), geometry::barycentric_vertex_areas(&mesh, &p).unwrap())
+            }
             Laplacian::Umbrella => (declap::umbrella_laplacian(&mesh), declap::umbrella_mass_diag(&mesh)),
             Laplacian::ScaleUmbrella => (
                 declap::scale_dependent_laplacian(&mesh, &p).unwrap(),
@@ -84,7 +83,8 @@ fn sphere_follows_the_backward_euler_radius_recurrence() {
     for &t in &[1e-3, 1e-2, 5e-2] {
         let (mesh, p) = surfaces::icosphere(3);
         assert_eq!(p.len(), 642);
-        let mut f = ImplicitMcf::new(mesh, p, opts(Laplacian::Cotan, Normalization::None, SolverChoice::Direct)).unwrap();
+        let mut f =
+            ImplicitMcf::new(mesh, p, opts(Laplacian::Cotan, Normalization::None, SolverChoice::Direct)).unwrap();
         let mut worst: f64 = 0.0;
         for _ in 0..3 {
             let r = mean_radius(f.positions());
@@ -160,7 +160,9 @@ fn flow_is_scale_covariant() {
             let mut b = ImplicitMcf::new(mesh, ps, o).unwrap();
             let t = 2.0 * a.time_unit();
             let tb = if lap == Laplacian::Umbrella { t } else { s * s * t };
-            assert!((b.time_unit() - if lap == Laplacian::Umbrella { 1.0 } else { s * s * a.time_unit() }).abs() < 1e-12);
+            assert!(
+                (b.time_unit() - if lap == Laplacian::Umbrella { 1.0 } else { s * s * a.time_unit() }).abs() < 1e-12
+            );
             for _ in 0..3 {
                 a.step(t).unwrap();
                 b.step(tb).unwrap();
@@ -183,7 +185,8 @@ fn pcg_and_direct_steps_agree_to_the_pcg_tolerance() {
     for lap in Laplacian::ALL {
         for ratio in [1.0, 20.0] {
             let (mesh, p) = examples::noisy_sphere(3, 0.5, 5);
-            let mut d = ImplicitMcf::new(mesh.clone(), p.clone(), opts(lap, Normalization::None, SolverChoice::Direct)).unwrap();
+            let mut d = ImplicitMcf::new(mesh.clone(), p.clone(), opts(lap, Normalization::None, SolverChoice::Direct))
+                .unwrap();
             let mut c = ImplicitMcf::new(mesh, p, opts(lap, Normalization::None, SolverChoice::Cg)).unwrap();
             let t = ratio * d.time_unit();
             let rd = d.step(t).unwrap();
@@ -284,7 +287,10 @@ fn invalid_steps_and_options_are_errors_and_keep_the_state() {
     let mut bad = p.clone();
     bad[3][1] = f64::NAN;
     assert!(matches!(ImplicitMcf::new(mesh.clone(), bad, McfOptions::default()), Err(FlowError::Geometry(_))));
-    assert!(matches!(ImplicitMcf::new(mesh.clone(), p[1..].to_vec(), McfOptions::default()), Err(FlowError::Geometry(_))));
+    assert!(matches!(
+        ImplicitMcf::new(mesh.clone(), p[1..].to_vec(), McfOptions::default()),
+        Err(FlowError::Geometry(_))
+    ));
     let o = McfOptions { laplacian_shift: -1.0, ..Default::default() };
     assert!(matches!(ImplicitMcf::new(mesh, p.clone(), o), Err(FlowError::InvalidOption(_))));
     let empty = TriangleMesh::new(3, vec![]).unwrap();
@@ -311,14 +317,18 @@ fn large_steps_stay_finite() {
             }
         }
         // a world-space t = 1e3 on a unit-size blob: shrinks to ~1e-3, stays finite
-        let mut f = ImplicitMcf::new(mesh.clone(), p.clone(), opts(Laplacian::Cotan, norm, SolverChoice::Auto)).unwrap();
+        let mut f =
+            ImplicitMcf::new(mesh.clone(), p.clone(), opts(Laplacian::Cotan, norm, SolverChoice::Auto)).unwrap();
         f.step(1e3).unwrap();
         assert!(all_finite(f.positions()));
         if norm == Normalization::None {
             // everything collapses towards the mass-weighted centroid
             let q = f.positions();
             let c: Vec<f64> = (0..3).map(|k| q.iter().map(|v| v[k]).sum::<f64>() / q.len() as f64).collect();
-            let r = q.iter().map(|v| ((v[0] - c[0]).powi(2) + (v[1] - c[1]).powi(2) + (v[2] - c[2]).powi(2)).sqrt()).sum::<f64>()
+            let r = q
+                .iter()
+                .map(|v| ((v[0] - c[0]).powi(2) + (v[1] - c[1]).powi(2) + (v[2] - c[2]).powi(2)).sqrt())
+                .sum::<f64>()
                 / q.len() as f64;
             assert!(r < 1e-2 && r > 1e-5, "radius after t = 1e3: {r}");
         }
@@ -355,7 +365,9 @@ fn fixed_laplacian_flow_reaches_a_sphere_where_plain_mcf_degrades() {
     let wm = modified.willmore_energy();
     let qm = face_quality(&mesh, modified.positions());
     let qp = face_quality(&mesh, plain.positions());
-    eprintln!("modified: W {w0:.3} → {wm:.4}, min/mean area {qm:.3}; plain: min/mean {qp:.2e}, failed {plain_failed:?}");
+    eprintln!(
+        "modified: W {w0:.3} → {wm:.4}, min/mean area {qm:.3}; plain: min/mean {qp:.2e}, failed {plain_failed:?}"
+    );
     assert!((wm - 12.55).abs() < 0.05, "modified MCF did not reach the sphere: W = {wm}");
     assert!(qm > 0.1, "modified MCF degenerated triangles: {qm}");
     assert!(plain_failed.is_some() || qp < 1e-3, "plain MCF did not degrade: min/mean {qp}");
@@ -403,14 +415,23 @@ fn meshes_with_boundary_components_and_unreferenced_vertices_flow_without_nan() 
         for norm in [Normalization::None, Normalization::Center, Normalization::Volume, Normalization::Area] {
             for solver in [SolverChoice::Direct, SolverChoice::Cg] {
                 for fixed in [false, true] {
-                    let o = McfOptions { laplacian: lap, normalization: norm, solver, fixed_laplacian: fixed, ..Default::default() };
+                    let o = McfOptions {
+                        laplacian: lap,
+                        normalization: norm,
+                        solver,
+                        fixed_laplacian: fixed,
+                        ..Default::default()
+                    };
                     let mut f = ImplicitMcf::new(mesh.clone(), p.clone(), o).unwrap();
                     assert!(!f.is_closed());
                     let t = 2.0 * f.time_unit();
                     for _ in 0..3 {
                         let r = f.step(t).unwrap_or_else(|e| panic!("{lap:?} {norm:?} {solver:?}: {e}"));
                         assert!(r.held_vertices >= 3);
-                        assert_eq!(r.normalization_applied, norm != Normalization::Volume && norm != Normalization::None);
+                        assert_eq!(
+                            r.normalization_applied,
+                            norm != Normalization::Volume && norm != Normalization::None
+                        );
                         assert_eq!(r.warning.is_some(), norm == Normalization::Volume);
                     }
                     assert!(all_finite(f.positions()));
@@ -455,7 +476,13 @@ fn fixed_boundary_vertices_stay_exactly_in_place() {
     for lap in Laplacian::ALL {
         for solver in [SolverChoice::Direct, SolverChoice::Cg] {
             for norm in [Normalization::None, Normalization::Center] {
-                let o = McfOptions { laplacian: lap, fix_boundary: true, solver, normalization: norm, ..Default::default() };
+                let o = McfOptions {
+                    laplacian: lap,
+                    fix_boundary: true,
+                    solver,
+                    normalization: norm,
+                    ..Default::default()
+                };
                 let mut f = ImplicitMcf::new(mesh.clone(), p.clone(), o).unwrap();
                 let boundary = f.boundary_vertices().to_vec();
                 let nb = boundary.iter().filter(|&&b| b).count();
@@ -505,7 +532,8 @@ fn generated_examples_are_deterministic_closed_and_sized() {
     assert_eq!(p.len(), 10242);
     let (_, clean) = surfaces::icosphere(5);
     let h = geometry::mean_edge_length(&m, &clean).unwrap();
-    let dev = p.iter().map(|q| (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt() - 1.0).fold(0.0f64, |a, d| a.max(d.abs()));
+    let dev =
+        p.iter().map(|q| (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt() - 1.0).fold(0.0f64, |a, d| a.max(d.abs()));
     assert!(dev <= 0.3 * h && dev > 0.25 * h, "noise {dev} vs h {h}");
     // different seeds differ
     assert_ne!(examples::noisy_sphere(2, 0.5, 1).1, examples::noisy_sphere(2, 0.5, 2).1);
@@ -534,7 +562,6 @@ fn benchmark_case_runs_and_reports_symbolic_reuse() {
     assert_eq!(case_name(7, 1.0, SolverChoice::Auto), "mcf cotan step icosphere-7 (164k V) t=1h² auto");
     assert_eq!(MCF_CASES.len(), 6);
 }
-
 
 #[test]
 fn cotan_laplacian_stays_psd_on_a_sliver_triangle() {
@@ -572,7 +599,12 @@ fn timing_one_step_per_benchmark_size() {
         .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![5, 6, 7]);
     for &level in &levels {
-        for (ratio, solver) in [(1.0, SolverChoice::Auto), (1.0, SolverChoice::Direct), (100.0, SolverChoice::Auto), (100.0, SolverChoice::Cg)] {
+        for (ratio, solver) in [
+            (1.0, SolverChoice::Auto),
+            (1.0, SolverChoice::Direct),
+            (100.0, SolverChoice::Auto),
+            (100.0, SolverChoice::Cg),
+        ] {
             let mut b = McfStepBench::new(level, ratio, solver);
             for it in 0..3 {
                 let mut marks: Vec<(Phase, f64)> = Vec::new();

@@ -42,9 +42,8 @@ pub async fn detect_webgpu() -> Result<String, String> {
         .map_err(|e| format!("requestAdapter() threw: {e:?}"))?
         .dyn_into::<js_sys::Promise>()
         .map_err(|_| "requestAdapter() did not return a promise".to_string())?;
-    let adapter = wasm_bindgen_futures::JsFuture::from(promise)
-        .await
-        .map_err(|e| format!("requestAdapter() failed: {e:?}"))?;
+    let adapter =
+        wasm_bindgen_futures::JsFuture::from(promise).await.map_err(|e| format!("requestAdapter() failed: {e:?}"))?;
     if adapter.is_null() || adapter.is_undefined() {
         return Err("navigator.gpu.requestAdapter() returned no adapter".into());
     }
@@ -57,5 +56,9 @@ pub async fn detect_webgpu() -> Result<String, String> {
         .filter(|s| !s.is_empty())
         .collect::<Vec<_>>()
         .join(" ");
-    Ok(format!("{}{}", if desc.is_empty() { "unnamed adapter".into() } else { desc }, if fallback { ", fallback adapter" } else { "" }))
+    Ok(format!(
+        "{}{}",
+        if desc.is_empty() { "unnamed adapter".into() } else { desc },
+        if fallback { ", fallback adapter" } else { "" }
+    ))
 }

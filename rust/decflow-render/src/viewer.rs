@@ -117,15 +117,13 @@ impl Viewer {
         desc.backends = backends;
         let instance = wgpu::Instance::new(desc);
         let (w, h) = (canvas.width().max(1), canvas.height().max(1));
-        let surface = instance
-            .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
-            .map_err(|e| {
-                if use_webgpu {
-                    format!("could not create a WebGPU canvas context: {e}")
-                } else {
-                    format!("neither WebGPU nor WebGL2 is available ({reason}); WebGL2: {e}")
-                }
-            })?;
+        let surface = instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas)).map_err(|e| {
+            if use_webgpu {
+                format!("could not create a WebGPU canvas context: {e}")
+            } else {
+                format!("neither WebGPU nor WebGL2 is available ({reason}); WebGL2: {e}")
+            }
+        })?;
         let adapter = instance
             .request_adapter(&wgpu::RequestAdapterOptions {
                 power_preference: wgpu::PowerPreference::HighPerformance,
@@ -134,17 +132,23 @@ impl Viewer {
                 ..Default::default()
             })
             .await
-            .map_err(|e| format!("no GPU adapter for {}: {e} ({reason})", if use_webgpu { "WebGPU" } else { "WebGL2" }))?;
+            .map_err(|e| {
+                format!("no GPU adapter for {}: {e} ({reason})", if use_webgpu { "WebGPU" } else { "WebGL2" })
+            })?;
         let info = adapter.get_info();
-        let adapter_desc = if use_webgpu { String::new() } else { format!(
-            "{} {} {}{}",
-            info.driver,
-            info.name,
-            info.driver_info,
-            if info.device_type == wgpu::DeviceType::Cpu { " (software)" } else { "" }
-        )
-        .trim()
-        .to_string() };
+        let adapter_desc = if use_webgpu {
+            String::new()
+        } else {
+            format!(
+                "{} {} {}{}",
+                info.driver,
+                info.name,
+                info.driver_info,
+                if info.device_type == wgpu::DeviceType::Cpu { " (software)" } else { "" }
+            )
+            .trim()
+            .to_string()
+        };
         let limits = if use_webgpu {
             wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits())
         } else {
@@ -236,7 +240,11 @@ impl Viewer {
                     module: &shader,
                     entry_point: Some(fs),
                     compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState { format, blend: None, write_mask: wgpu::ColorWrites::ALL })],
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -383,7 +391,13 @@ impl Viewer {
         let mut encoder = self.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         {
             // clear colour is given in sRGB; an sRGB swapchain expects linear values
-            let lin = |c: f64| if self.shader_srgb { c } else { ((c + 0.055) / 1.055).powf(2.4) };
+            let lin = |c: f64| {
+                if self.shader_srgb {
+                    c
+                } else {
+                    ((c + 0.055) / 1.055).powf(2.4)
+                }
+            };
             let [r, g, b] = self.clear.map(lin);
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("mesh pass"),

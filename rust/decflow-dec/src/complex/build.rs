@@ -44,11 +44,7 @@ impl SimplicialComplex {
     /// Errors: [`ComplexError::EmptySimplex`], [`ComplexError::TooManyVertices`],
     /// [`ComplexError::RepeatedVertex`].
     pub fn new<S: AsRef<[u32]>>(simplices: &[S]) -> Result<Self, ComplexError> {
-        let n = simplices
-            .iter()
-            .flat_map(|s| s.as_ref().iter().copied())
-            .max()
-            .map_or(0, |m| m as usize + 1);
+        let n = simplices.iter().flat_map(|s| s.as_ref().iter().copied()).max().map_or(0, |m| m as usize + 1);
         Self::with_vertex_count(n, simplices)
     }
 
@@ -56,10 +52,7 @@ impl SimplicialComplex {
     /// (every vertex `0..n_vertices` is a 0-simplex).
     ///
     /// Errors: as `new`, plus [`ComplexError::VertexOutOfRange`].
-    pub fn with_vertex_count<S: AsRef<[u32]>>(
-        n_vertices: usize,
-        simplices: &[S],
-    ) -> Result<Self, ComplexError> {
+    pub fn with_vertex_count<S: AsRef<[u32]>>(n_vertices: usize, simplices: &[S]) -> Result<Self, ComplexError> {
         let mut dim = 0usize;
         let mut lists: Vec<Vec<[u32; 4]>> = vec![Vec::new(); 4];
         for (index, s) in simplices.iter().enumerate() {

@@ -43,11 +43,7 @@ impl SimplicialComplex {
     }
     /// Euler characteristic χ = Σ (−1)ᵏ nₖ.
     pub fn euler_characteristic(&self) -> i64 {
-        self.f_vector()
-            .iter()
-            .enumerate()
-            .map(|(k, &n)| if k % 2 == 0 { n as i64 } else { -(n as i64) })
-            .sum()
+        self.f_vector().iter().enumerate().map(|(k, &n)| if k % 2 == 0 { n as i64 } else { -(n as i64) }).sum()
     }
     /// Vertices of k-simplex `i`, increasing (canonical orientation).
     ///

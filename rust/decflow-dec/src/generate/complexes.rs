@@ -53,13 +53,11 @@ pub fn klein_bottle(m: usize, n: usize) -> Option<SimplicialComplex> {
 /// The 6-vertex real projective plane RP² (hemi-icosahedron), `subdivisions` times
 /// 1→4 subdivided ([`subdivide`]).
 pub fn projective_plane(subdivisions: u32) -> SimplicialComplex {
-    let t: Vec<Vec<u32>> = [
-        [0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 1],
-        [1, 2, 4], [2, 3, 5], [3, 4, 1], [4, 5, 2], [5, 1, 3],
-    ]
-    .iter()
-    .map(|x| x.to_vec())
-    .collect();
+    let t: Vec<Vec<u32>> =
+        [[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 5], [0, 5, 1], [1, 2, 4], [2, 3, 5], [3, 4, 1], [4, 5, 2], [5, 1, 3]]
+            .iter()
+            .map(|x| x.to_vec())
+            .collect();
     let mut cx = build(&t);
     for _ in 0..subdivisions {
         cx = subdivide(&cx);
@@ -80,12 +78,10 @@ pub fn sphere(d: usize) -> Option<SimplicialComplex> {
 
 /// The octahedron surface (a 2-sphere with 6 vertices).
 pub fn octahedron() -> SimplicialComplex {
-    let t: Vec<Vec<u32>> = [
-        [0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5],
-    ]
-    .iter()
-    .map(|x| x.to_vec())
-    .collect();
+    let t: Vec<Vec<u32>> = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]]
+        .iter()
+        .map(|x| x.to_vec())
+        .collect();
     build(&t)
 }
 

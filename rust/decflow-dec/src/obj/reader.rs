@@ -3,9 +3,40 @@
 use super::{ObjData, ObjError, ObjErrorKind, ObjWarning};
 
 const IGNORED: &[&str] = &[
-    "vt", "vn", "vp", "o", "g", "s", "mtllib", "usemtl", "l", "p", "cstype", "deg", "bmat",
-    "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "mg",
-    "bevel", "c_interp", "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech", "maplib",
+    "vt",
+    "vn",
+    "vp",
+    "o",
+    "g",
+    "s",
+    "mtllib",
+    "usemtl",
+    "l",
+    "p",
+    "cstype",
+    "deg",
+    "bmat",
+    "step",
+    "curv",
+    "curv2",
+    "surf",
+    "parm",
+    "trim",
+    "hole",
+    "scrv",
+    "sp",
+    "end",
+    "con",
+    "mg",
+    "bevel",
+    "c_interp",
+    "d_interp",
+    "lod",
+    "shadow_obj",
+    "trace_obj",
+    "ctech",
+    "stech",
+    "maplib",
     "usemap",
 ];
 
@@ -15,7 +46,11 @@ fn err(line: usize, kind: ObjErrorKind, message: String) -> ObjError {
 
 fn show(tok: &str) -> String {
     let t: String = tok.chars().take(40).collect();
-    if t.len() < tok.len() { format!("{t}…") } else { t }
+    if t.len() < tok.len() {
+        format!("{t}…")
+    } else {
+        t
+    }
 }
 
 /// Size limits (docs/robustness.md): inputs above them are refused with a message naming the limit,
@@ -32,7 +67,11 @@ pub const MAX_TRIANGLES: usize = 8_000_000;
 pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
     if bytes.len() > MAX_BYTES {
         let mb = |b: usize| b / (1 << 20);
-        return Err(err(0, ObjErrorKind::TooLarge, format!("the file is {} MB; the limit is {} MB", mb(bytes.len()), mb(MAX_BYTES))));
+        return Err(err(
+            0,
+            ObjErrorKind::TooLarge,
+            format!("the file is {} MB; the limit is {} MB", mb(bytes.len()), mb(MAX_BYTES)),
+        ));
     }
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     let mut out = ObjData::default();
@@ -62,10 +101,18 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                 let mut n = 0usize;
                 for t in toks {
                     let x: f64 = t.parse().map_err(|_| {
-                        err(line_no, ObjErrorKind::BadNumber, format!("vertex coordinate '{}' is not a number", show(t)))
+                        err(
+                            line_no,
+                            ObjErrorKind::BadNumber,
+                            format!("vertex coordinate '{}' is not a number", show(t)),
+                        )
                     })?;
                     if !x.is_finite() {
-                        return Err(err(line_no, ObjErrorKind::BadNumber, format!("vertex coordinate '{}' is not finite", show(t))));
+                        return Err(err(
+                            line_no,
+                            ObjErrorKind::BadNumber,
+                            format!("vertex coordinate '{}' is not finite", show(t)),
+                        ));
                     }
                     if n < 3 {
                         c[n] = x;
@@ -76,10 +123,18 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                     return Err(err(line_no, ObjErrorKind::BadVertex, format!("vertex has {n} coordinates (needs 3)")));
                 }
                 if n > 7 {
-                    return Err(err(line_no, ObjErrorKind::BadVertex, format!("vertex has {n} numbers (at most 7: x y z [w] or x y z r g b)")));
+                    return Err(err(
+                        line_no,
+                        ObjErrorKind::BadVertex,
+                        format!("vertex has {n} numbers (at most 7: x y z [w] or x y z r g b)"),
+                    ));
                 }
                 if out.positions.len() >= MAX_VERTICES {
-                    return Err(err(line_no, ObjErrorKind::TooLarge, format!("too many vertices: the limit is {MAX_VERTICES}")));
+                    return Err(err(
+                        line_no,
+                        ObjErrorKind::TooLarge,
+                        format!("too many vertices: the limit is {MAX_VERTICES}"),
+                    ));
                 }
                 out.positions.push(c);
             }
@@ -92,7 +147,11 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                     let vs = parts.next().unwrap_or("");
                     for (q, extra) in parts.enumerate() {
                         if q >= 2 || (!extra.is_empty() && extra.parse::<i64>().is_err()) {
-                            return Err(err(line_no, ObjErrorKind::BadIndex, format!("face vertex '{}' is not of the form v, v/vt, v//vn or v/vt/vn", show(t))));
+                            return Err(err(
+                                line_no,
+                                ObjErrorKind::BadIndex,
+                                format!("face vertex '{}' is not of the form v, v/vt, v//vn or v/vt/vn", show(t)),
+                            ));
                         }
                     }
                     let k: i64 = vs.parse().map_err(|_| {
@@ -100,29 +159,51 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
                     })?;
                     let idx = if k > 0 {
                         if k > u32::MAX as i64 - 1 {
-                            return Err(err(line_no, ObjErrorKind::BadIndex, format!("face index {k} is out of range")));
+                            return Err(err(
+                                line_no,
+                                ObjErrorKind::BadIndex,
+                                format!("face index {k} is out of range"),
+                            ));
                         }
                         max_pos = max_pos.max(k as u32);
                         (k - 1) as u32
                     } else if k < 0 {
                         let r = count + k;
                         if r < 0 {
-                            return Err(err(line_no, ObjErrorKind::BadIndex, format!("relative face index {k} points before the first vertex ({count} vertices so far)")));
+                            return Err(err(
+                                line_no,
+                                ObjErrorKind::BadIndex,
+                                format!(
+                                    "relative face index {k} points before the first vertex ({count} vertices so far)"
+                                ),
+                            ));
                         }
                         r as u32
                     } else {
-                        return Err(err(line_no, ObjErrorKind::BadIndex, "face index 0 is invalid (OBJ indices start at 1)".into()));
+                        return Err(err(
+                            line_no,
+                            ObjErrorKind::BadIndex,
+                            "face index 0 is invalid (OBJ indices start at 1)".into(),
+                        ));
                     };
                     refs.push(idx);
                 }
                 if refs.len() < 3 {
-                    return Err(err(line_no, ObjErrorKind::ShortFace, format!("face has {} vertices (needs at least 3)", refs.len())));
+                    return Err(err(
+                        line_no,
+                        ObjErrorKind::ShortFace,
+                        format!("face has {} vertices (needs at least 3)", refs.len()),
+                    ));
                 }
                 if max_pos as usize > out.positions.len() {
                     pending.push((line_no, max_pos));
                 }
                 if out.faces.len() + refs.len() - 2 > MAX_TRIANGLES {
-                    return Err(err(line_no, ObjErrorKind::TooLarge, format!("too many faces: the limit is {MAX_TRIANGLES} triangles")));
+                    return Err(err(
+                        line_no,
+                        ObjErrorKind::TooLarge,
+                        format!("too many faces: the limit is {MAX_TRIANGLES} triangles"),
+                    ));
                 }
                 for i in 1..refs.len() - 1 {
                     out.faces.push([refs[0], refs[i], refs[i + 1]]);
@@ -133,14 +214,19 @@ pub fn read_obj(bytes: &[u8]) -> Result<ObjData, ObjError> {
             k => {
                 out.warning_count += 1;
                 if out.warnings.len() < 100 {
-                    out.warnings.push(ObjWarning { line: line_no, message: format!("unknown keyword '{}' ignored", show(k)) });
+                    out.warnings
+                        .push(ObjWarning { line: line_no, message: format!("unknown keyword '{}' ignored", show(k)) });
                 }
             }
         }
     }
     let nv = out.positions.len();
     if let Some(&(line, k)) = pending.iter().find(|&&(_, k)| k as usize > nv) {
-        return Err(err(line, ObjErrorKind::BadIndex, format!("face index {k} is out of range (the file has {nv} vertices)")));
+        return Err(err(
+            line,
+            ObjErrorKind::BadIndex,
+            format!("face index {k} is out of range (the file has {nv} vertices)"),
+        ));
     }
     if !saw_data {
         return Err(err(0, ObjErrorKind::Empty, "empty file (no vertices, no faces)".into()));

@@ -59,7 +59,11 @@ fn mean_edge_length(mesh: &TriangleMesh, p: &[[f64; 3]]) -> f64 {
 
 fn normalize(v: [f64; 3]) -> [f64; 3] {
     let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    if l > 0.0 { [v[0] / l, v[1] / l, v[2] / l] } else { [0.0; 3] }
+    if l > 0.0 {
+        [v[0] / l, v[1] / l, v[2] / l]
+    } else {
+        [0.0; 3]
+    }
 }
 
 /// Unit icosphere of `level` (V = 10·4^level + 2) with every vertex moved along its

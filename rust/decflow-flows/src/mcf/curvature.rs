@@ -55,7 +55,11 @@ pub fn mean_curvature_and_area(
                 let n = normals[i];
                 // flows-spec §0.2: H_i = −⟨N_i, (C f)_i⟩ / (2 A_i), C = −L
                 let v = (n[0] * lf[i][0] + n[1] * lf[i][1] + n[2] * lf[i][2]) / (2.0 * area[i]);
-                if v.is_finite() { v } else { 0.0 }
+                if v.is_finite() {
+                    v
+                } else {
+                    0.0
+                }
             } else {
                 0.0
             }

@@ -36,7 +36,9 @@ impl fmt::Display for FlowError {
         match self {
             FlowError::Geometry(e) => write!(f, "bad positions: {e}"),
             FlowError::NoFaces => write!(f, "the mesh has no faces, there is no surface to flow"),
-            FlowError::InvalidStep { t } => write!(f, "time step must be a finite number > 0, got {t}"),
+            FlowError::InvalidStep { t } => {
+                write!(f, "time step must be a finite number > 0, got {t}")
+            }
             FlowError::InvalidOption(m) => write!(f, "invalid option: {m}"),
             FlowError::Solve(e) => write!(f, "linear solve failed: {e}"),
             FlowError::NonFinite { vertex } => {

@@ -55,7 +55,11 @@ pub(crate) fn face_cots(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> ([f64; 3], f64
     let d = twice_area.max(COT_EPS * (lb * lc).max(la * lc).max(la * lb));
     // corner a: (b−a)·(c−a); corner b: (c−b)·(a−b); corner c: (a−c)·(b−c)
     let cots = [dot(ab, ac) / d, -dot(bc, ab) / d, dot(ac, bc) / d];
-    if cots.iter().all(|x| x.is_finite()) { (cots, twice_area) } else { ([0.0; 3], twice_area) }
+    if cots.iter().all(|x| x.is_finite()) {
+        (cots, twice_area)
+    } else {
+        ([0.0; 3], twice_area)
+    }
 }
 
 /// Cotan edge weights w_e = ⋆1 = Σ (cot of the opposite corner)/2 (flows-spec §0.2;

@@ -58,7 +58,11 @@ impl SystemPattern {
             .iter()
             .map(|&[a, b]| {
                 let (a, b) = (a as usize, b as usize);
-                if a == b { [NO_SLOT, NO_SLOT] } else { [find(b, a), find(a, b)] }
+                if a == b {
+                    [NO_SLOT, NO_SLOT]
+                } else {
+                    [find(b, a), find(a, b)]
+                }
             })
             .collect();
         SystemPattern { col_ptr, row_idx, diag, edge }

@@ -129,7 +129,11 @@ pub(crate) fn mean_squared_edge_length(mesh: &TriangleMesh, p: &[[f64; 3]]) -> f
             k += 1;
         }
     }
-    if k == 0 { 0.0 } else { s / k as f64 }
+    if k == 0 {
+        0.0
+    } else {
+        s / k as f64
+    }
 }
 
 impl ImplicitMcf {
@@ -207,7 +211,14 @@ impl ImplicitMcf {
         self.fixed_lap = if self.options.fixed_laplacian {
             // Kazhdan et al. 2012 (flows-spec §3.3 "Modified MCF"): L from the input mesh
             let mut m = Vec::new();
-            weights_and_mass(self.options.laplacian, &self.mesh, &self.initial, &mut self.weights, &mut m, &mut self.scratch);
+            weights_and_mass(
+                self.options.laplacian,
+                &self.mesh,
+                &self.initial,
+                &mut self.weights,
+                &mut m,
+                &mut self.scratch,
+            );
             let mut l = Vec::new();
             self.pattern.laplacian_values(&self.weights, &self.mesh, self.options.laplacian_shift, &mut l);
             Some(l)
@@ -327,7 +338,11 @@ impl ImplicitMcf {
     /// a CSC matrix; `None` before the first step.
     pub fn laplacian_matrix(&self) -> Option<CscMatrix<f64>> {
         let l = self.fixed_lap.as_ref().unwrap_or(&self.lap);
-        if l.len() == self.pattern.nnz() { Some(self.pattern.matrix(l.clone())) } else { None }
+        if l.len() == self.pattern.nnz() {
+            Some(self.pattern.matrix(l.clone()))
+        } else {
+            None
+        }
     }
 
     /// Mass diagonal M of the last assembled step (empty before the first step).
@@ -408,7 +423,11 @@ impl ImplicitMcf {
             Laplacian::Umbrella => 1.0,
             _ => mean_squared_edge_length(&self.mesh, p),
         };
-        if unit > 0.0 { t / unit } else { f64::INFINITY }
+        if unit > 0.0 {
+            t / unit
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// One step, calling `mark` at each [`Phase`] boundary so the caller can time
@@ -434,9 +453,8 @@ impl ImplicitMcf {
         mark(Phase::Assembled);
         let n = self.mesh.n_vertices();
         let o = self.options;
-        let reusable = self.direct.is_factored()
-            && self.direct.same_pattern(&self.system)
-            && self.direct_values_unchanged();
+        let reusable =
+            self.direct.is_factored() && self.direct.same_pattern(&self.system) && self.direct_values_unchanged();
         let mut kind = choose_solver(o.solver, ratio, o.cg_max_ratio, reusable);
         let mut report = McfStepReport {
             step: self.steps + 1,
@@ -535,10 +553,8 @@ impl ImplicitMcf {
             return Ok(());
         }
         if self.options.fix_boundary && self.has_boundary {
-            report.warning = Some(format!(
-                "{} normalisation skipped: it would move the fixed boundary vertices",
-                mode.as_str()
-            ));
+            report.warning =
+                Some(format!("{} normalisation skipped: it would move the fixed boundary vertices", mode.as_str()));
             return Ok(());
         }
         let refd = &self.referenced;
@@ -572,10 +588,7 @@ impl ImplicitMcf {
                 let a = geometry::total_area(&self.mesh, p)?;
                 let ratio = self.a0 / a;
                 if !(ratio.is_finite() && ratio > 0.0) {
-                    return Err(FlowError::Degenerate(format!(
-                        "total area went from {:.6e} to {:.6e}",
-                        self.a0, a
-                    )));
+                    return Err(FlowError::Degenerate(format!("total area went from {:.6e} to {:.6e}", self.a0, a)));
                 }
                 // flows-spec §3.3/§3.4: area-preserving scaling plus recentring
                 similarity(p, refd, c, ratio.sqrt(), self.c0);

@@ -54,10 +54,9 @@ impl fmt::Display for SolveError {
             SolveError::NonFinite { what, index } => {
                 write!(f, "the {what} has a non-finite value (NaN or infinity) at index {index}")
             }
-            SolveError::NotPositiveDefinite { pivot } => write!(
-                f,
-                "the matrix is not positive definite (Cholesky pivot {pivot} is not > 0)"
-            ),
+            SolveError::NotPositiveDefinite { pivot } => {
+                write!(f, "the matrix is not positive definite (Cholesky pivot {pivot} is not > 0)")
+            }
             SolveError::NotConverged { iterations, relative_residual, tolerance } => write!(
                 f,
                 "conjugate gradients did not converge in {iterations} iterations \

@@ -161,10 +161,10 @@ impl Pcg {
         let (cp, ri, v) = (a.col_offsets(), a.row_indices(), a.values());
         let dinv = &self.inv_diag;
         let tol = options.tolerance;
-        let gather = |src: &[f64]| -> Vec<[f64; K]> {
-            (0..n).map(|j| std::array::from_fn(|c| src[c * n + j])).collect()
-        };
-        let mut w = Block::<K> { x: gather(x), b: gather(b), r: vec![[0.0; K]; n], p: vec![[0.0; K]; n], q: vec![[0.0; K]; n] };
+        let gather =
+            |src: &[f64]| -> Vec<[f64; K]> { (0..n).map(|j| std::array::from_fn(|c| src[c * n + j])).collect() };
+        let mut w =
+            Block::<K> { x: gather(x), b: gather(b), r: vec![[0.0; K]; n], p: vec![[0.0; K]; n], q: vec![[0.0; K]; n] };
         let mut bnorm = [0.0; K];
         for bj in &w.b {
             for c in 0..K {
@@ -276,7 +276,11 @@ impl Pcg {
                         active[c] = false;
                         final_res[c] = rel;
                     } else if restarts[c] >= MAX_RESTARTS {
-                        return Err(SolveError::NotConverged { iterations: iters[c], relative_residual: rel, tolerance: tol });
+                        return Err(SolveError::NotConverged {
+                            iterations: iters[c],
+                            relative_residual: rel,
+                            tolerance: tol,
+                        });
                     } else {
                         restarts[c] += 1;
                         again[c] = true;
@@ -289,7 +293,11 @@ impl Pcg {
             for c in 0..K {
                 if active[c] && iters[c] >= options.max_iterations {
                     let rel = (0..n).map(|j| w.r[j][c] * w.r[j][c]).sum::<f64>().sqrt() / bnorm[c];
-                    return Err(SolveError::NotConverged { iterations: iters[c], relative_residual: rel, tolerance: tol });
+                    return Err(SolveError::NotConverged {
+                        iterations: iters[c],
+                        relative_residual: rel,
+                        tolerance: tol,
+                    });
                 }
             }
         }
