@@ -10,8 +10,10 @@ export const HELP = `usage: decflow mcf mesh.obj --laplacian cotan|umbrella|scal
 
 Backward-Euler mean curvature flow. T is in world units (what the equation says); the JSON also gives
 h2, the mean squared edge length, so T/h2 is the scale-free step. JSON: {laplacian, step, h2, steps:
-[{step, volume, area, seconds, solver, ...}]} with step 0 the input; --out writes the final mesh as OBJ
-at full precision. Defaults: --laplacian cotan --normalize none --solver auto.
+[{step, volume, area, seconds, solver, slivers, turned_over, quality_warning, ...}]} with step 0 the input; --out writes the final mesh as OBJ
+at full precision. Defaults: --laplacian cotan --normalize none --solver auto. A step is refused, the
+last good mesh kept (and written), when it breaks the triangulation down: more than 25 % of the faces
+turned over, or slivers (a corner below 1°) pushed past 25 %; above 5 % a step carries quality_warning.
 `;
 
 export async function run(argv, { out }) {
@@ -58,6 +60,8 @@ export async function run(argv, { out }) {
   else {
     const last = reports[reports.length - 1];
     out(`${laplacian} MCF, t = ${t} (${(t / s0.h2).toPrecision(3)} h²): ${reports.length - 1} steps, volume ${s0.volume.toPrecision(6)} → ${last.volume.toPrecision(6)}, area ${s0.area.toPrecision(6)} → ${last.area.toPrecision(6)}\n`);
+    const warned = reports.filter((r) => r.quality_warning);
+    if (warned.length) out(`mesh quality: warned at ${warned.length} steps, last at step ${warned[warned.length - 1].step}: ${warned[warned.length - 1].quality_warning}\n`);
   }
   if (failure) throw new CliError(failure);
   return 0;

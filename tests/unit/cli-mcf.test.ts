@@ -9,6 +9,7 @@ import { decflow, decflowJson } from './helpers';
 
 const dir = mkdtempSync(join(tmpdir(), 'decflow-mcf-'));
 let sphere = '';
+let noisy = '';
 let sphere2 = '';
 let positions: Float64Array;
 
@@ -30,9 +31,32 @@ beforeAll(async () => {
   writeFileSync(sphere, objText(m.positions, m.faces));
   writeFileSync(sphere2, objText(m.positions, m.faces, 2));
   m.free();
+  const n = k.exampleSurface('noisy-sphere', 3);
+  noisy = join(dir, 'noisy.obj');
+  writeFileSync(noisy, objText(n.positions, n.faces));
+  n.free();
 });
 
 describe('decflow mcf', () => {
+  it('a degenerating cotan flow is warned about, then stopped with the last good mesh written', () => {
+    // plain cotan MCF on the noisy sphere degenerates after ~300 unit steps (issue 8 stress run)
+    const h2 = decflowJson('mcf', noisy, '--step', '1e-9', '--steps', '1').h2;
+    const out = join(dir, 'kept.obj');
+    const r = decflow('mcf', noisy, '--laplacian', 'cotan', '--step', String(h2), '--steps', '600', '--normalize', 'volume', '--out', out, '--json');
+    expect(r.code).not.toBe(0);
+    const res = JSON.parse(r.stdout);
+    expect(res.error).toMatch(/triangulation is degenerating|surface is crumpling/);
+    expect(res.error).toContain('last good mesh is kept');
+    const steps = res.steps.slice(1);
+    expect(steps.length).toBeGreaterThan(100);
+    expect(steps.length).toBeLessThan(600);
+    const warned = steps.findIndex((s: { quality_warning: string | null }) => s.quality_warning);
+    expect(warned).toBeGreaterThan(100);
+    expect(steps[warned].quality_warning).toContain('degrading');
+    expect(steps[0].slivers).toBe(0);
+    expect(steps[steps.length - 1].slivers).toBeGreaterThan(0.05 * 1280);
+    expect(readVertices(out).flat().every(Number.isFinite)).toBe(true);
+  });
   it('a cotan-flowed sphere follows r ← r/(1 + 2t/r²) (flows-spec §8 Flow 3)', () => {
     const t = 0.01;
     const out = join(dir, 'out.obj');

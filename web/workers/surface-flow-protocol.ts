@@ -23,6 +23,12 @@ export interface FlowReport {
   symbolic_reused?: boolean;
   seconds?: number;
   h2?: number;
+  /** MCF: faces with a corner angle below 1° after the step. */
+  slivers?: number;
+  /** MCF: faces turned over (normal by more than 90°) in the step. */
+  turned_over?: number;
+  /** MCF: set while the triangulation degrades (the flow stops when it breaks down). */
+  quality_warning?: string | null;
 }
 
 export type ToWorker =

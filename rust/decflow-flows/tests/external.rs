@@ -4,7 +4,7 @@
 
 use decflow_dec::TriangleMesh;
 use decflow_flows::mcf::laplacian_and_mass;
-use decflow_flows::{ImplicitMcf, Laplacian, McfOptions, Normalization, SolverChoice};
+use decflow_flows::{FlowError, ImplicitMcf, Laplacian, McfOptions, Normalization, SolverChoice};
 use std::path::PathBuf;
 
 /// `$DECFLOW_SHARED` or `<crate>/../../../shared`.
@@ -122,8 +122,18 @@ fn shared_meshes_with_boundary_components_and_defects_flow_without_nan() {
                 let mut f = ImplicitMcf::new(mesh.clone(), p.clone(), o).unwrap();
                 let t = ratio * f.time_unit();
                 for _ in 0..steps {
-                    let r = f.step(t).unwrap_or_else(|e| panic!("{name} {lap:?} {norm:?}: {e}"));
-                    assert!(r.area.is_finite() && r.area > 0.0);
+                    let before = f.positions().to_vec();
+                    match f.step(t) {
+                        Ok(r) => assert!(r.area.is_finite() && r.area > 0.0),
+                        // a large step may break the triangulation down (woody's thin arms at
+                        // 50 h²): the quality guard refuses it and keeps the mesh
+                        Err(e @ (FlowError::Slivers { .. } | FlowError::Crumpling { .. })) => {
+                            println!("{name} {lap:?} {norm:?}: refused: {e}");
+                            assert_eq!(f.positions(), &before[..]);
+                            break;
+                        }
+                        Err(e) => panic!("{name} {lap:?} {norm:?}: {e}"),
+                    }
                 }
                 assert!(
                     f.positions().iter().all(|q| q.iter().all(|v| v.is_finite())),

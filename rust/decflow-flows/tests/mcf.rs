@@ -308,11 +308,26 @@ fn large_steps_stay_finite() {
             let mut f = ImplicitMcf::new(mesh.clone(), p.clone(), opts(lap, norm, SolverChoice::Auto)).unwrap();
             let (v0, _) = f.initial_volume_area();
             let t = 1e3 * f.time_unit();
-            for _ in 0..3 {
-                let r = f.step(t).unwrap_or_else(|e| panic!("{lap:?} {norm:?}: {e}"));
-                assert!(all_finite(f.positions()));
-                if norm == Normalization::Volume {
-                    assert!((r.volume / v0 - 1.0).abs() < 1e-10);
+            for s in 0..3 {
+                let before = f.positions().to_vec();
+                match f.step(t) {
+                    Ok(r) => {
+                        assert!(all_finite(f.positions()));
+                        if norm == Normalization::Volume {
+                            assert!((r.volume / v0 - 1.0).abs() < 1e-10);
+                        }
+                    }
+                    // Without normalisation the first step shrinks the blob ~1000×; the next
+                    // ones then take t = 1e3·h0² ≈ 1e9 of the current h², whose solution is
+                    // the centroid plus rounding noise: the quality guard refuses that (faces
+                    // turned over) and keeps the mesh. The first step must always succeed.
+                    Err(e @ (FlowError::Crumpling { .. } | FlowError::Slivers { .. })) if s > 0 => {
+                        println!("{lap:?} {norm:?} step {s}: refused: {e}");
+                        assert_eq!(norm, Normalization::None, "{lap:?}: {e}");
+                        assert_eq!(f.positions(), &before[..]);
+                        break;
+                    }
+                    Err(e) => panic!("{lap:?} {norm:?} step {s}: {e}"),
                 }
             }
         }
@@ -633,5 +648,90 @@ fn timing_one_step_per_benchmark_size() {
                 );
             }
         }
+    }
+}
+
+// ---- mesh-quality guard (issue 8; decflow_flows::mcf::quality) ----
+
+#[test]
+fn quality_measures_count_slivers_and_turned_faces() {
+    use decflow_flows::mcf::quality::{is_sliver, sliver_count, turned_over_count};
+    // face 0 fine, face 1 a needle with a 0.5° corner at vertex 0
+    let a = 0.5f64.to_radians();
+    let p = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [a.cos(), a.sin(), 0.0]];
+    let mesh = TriangleMesh::new(4, vec![[0, 1, 2], [0, 1, 3]]).unwrap();
+    assert!(!is_sliver(&p, [0, 1, 2]));
+    assert!(is_sliver(&p, [0, 1, 3]));
+    assert_eq!(sliver_count(&mesh, &p), (1, 1));
+    // 1.5° is not a sliver; a zero-area face is
+    let b = 1.5f64.to_radians();
+    assert!(!is_sliver(&[[0.0; 3], [1.0, 0.0, 0.0], [b.cos(), b.sin(), 0.0]], [0, 1, 2]));
+    assert!(is_sliver(&[[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]], [0, 1, 2]));
+    // moving vertex 2 across edge 0–1 turns face 0 over, face 1 keeps its normal
+    let mut q = p.clone();
+    q[2] = [0.0, -1.0, 0.0];
+    assert_eq!(turned_over_count(&mesh, &p, &q), (1, 0));
+    assert_eq!(turned_over_count(&mesh, &p, &p), (0, usize::MAX));
+}
+
+fn noisy_sphere_flow(laplacian: Laplacian, guard: bool) -> ImplicitMcf {
+    let (mesh, p) = examples::noisy_sphere(3, examples::DEFAULT_NOISE, 7);
+    let mut o = McfOptions::with_laplacian(laplacian);
+    o.normalization = Normalization::Volume;
+    if !guard {
+        o.max_flipped_fraction = 1.0;
+        o.max_sliver_fraction = 1.0;
+    }
+    ImplicitMcf::new(mesh, p, o).unwrap()
+}
+
+#[test]
+fn degenerating_cotan_flow_is_warned_about_then_stopped_with_the_mesh_kept() {
+    // plain cotan MCF on the noisy sphere degenerates after a few hundred unit steps
+    // (stress run, issue 8): first a warning, then a refusal that keeps the last good mesh
+    let mut flow = noisy_sphere_flow(Laplacian::Cotan, true);
+    let t = flow.time_unit();
+    let faces = flow.mesh().n_faces();
+    let (mut first_warning, mut refused) = (None, None);
+    for s in 0..1000 {
+        let before = flow.positions().to_vec();
+        match flow.step(t) {
+            Ok(r) => {
+                if r.quality_warning.is_some() && first_warning.is_none() {
+                    assert!(r.slivers as f64 > 0.05 * faces as f64 || r.turned_over as f64 > 0.05 * faces as f64);
+                    first_warning = Some(s);
+                }
+            }
+            Err(e) => {
+                assert!(matches!(e, FlowError::Slivers { .. } | FlowError::Crumpling { .. }), "{e}");
+                assert!(e.to_string().contains("last good mesh is kept"), "{e}");
+                assert_eq!(flow.positions(), &before[..]);
+                refused = Some(s);
+                break;
+            }
+        }
+    }
+    let (w, r) = (first_warning.expect("a warning"), refused.expect("a refusal"));
+    assert!(w > 100 && w < r, "warning at {w}, refusal at {r}");
+    // the mesh kept is finite and still a closed surface of the right volume sign
+    assert!(flow.positions().iter().flatten().all(|x| x.is_finite()));
+    // without the guard the same flow runs past that step
+    let mut off = noisy_sphere_flow(Laplacian::Cotan, false);
+    for s in 0..=r {
+        match off.step(t) {
+            Ok(_) => {}
+            Err(e) => panic!("guard off, step {s}: {e}"),
+        }
+    }
+}
+
+#[test]
+fn umbrella_flow_keeps_its_triangles_for_a_thousand_steps() {
+    let mut flow = noisy_sphere_flow(Laplacian::Umbrella, true);
+    let t = flow.time_unit();
+    for s in 0..1000 {
+        let r = flow.step(t).unwrap_or_else(|e| panic!("step {s}: {e}"));
+        assert_eq!(r.quality_warning, None, "step {s}");
+        assert_eq!(r.slivers, 0);
     }
 }

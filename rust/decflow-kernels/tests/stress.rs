@@ -90,13 +90,15 @@ fn stress_mcf_10k_steps_each_operator() {
         let mut flow = ImplicitMcf::new(mesh, p, o).expect("flow");
         let t = flow.time_unit();
         let v0 = flow.initial_volume_area().0;
-        let (mut ok, mut refused, mut worst) = (0, 0, 0.0f64);
+        let (mut ok, mut refused, mut worst, mut warned, mut slivers) = (0, 0, 0.0f64, 0, 0);
         for s in 0..STEPS {
             let before = flow.positions().to_vec();
             match flow.step(t) {
                 Ok(r) => {
                     ok += 1;
                     assert!(finite3(flow.positions()), "{lap:?} step {s} not finite");
+                    warned += r.quality_warning.is_some() as usize;
+                    slivers = r.slivers;
                     worst = worst.max((r.volume / v0 - 1.0).abs());
                 }
                 Err(e) => {
@@ -113,13 +115,16 @@ fn stress_mcf_10k_steps_each_operator() {
         // flow's slowly degenerating triangles over thousands of steps the volume sum itself loses
         // digits, so the bound here is loose: it catches a normalisation that stopped working.
         // Plain cotan MCF (L rebuilt every step) is the exception: it crumples over hundreds of steps
-        // (flows-spec §3.3; the fixed-Laplacian mode is the remedy), the volume sum loses digits and
-        // finally changes sign, which the step refuses. That is the finding this run reports.
+        // (flows-spec §3.3; the fixed-Laplacian mode is the remedy). The mesh-quality guard
+        // (decflow_flows::mcf::quality) warns once 5 % of the faces are slivers and refuses every
+        // step that pushes them past 25 % (step ≈ 334), keeping the last good mesh; without it the
+        // volume sum loses digits and changes sign at step 632.
         if lap != Laplacian::Cotan {
             assert!(worst < 1e-6, "{lap:?}: volume drifted by {worst:e}");
         }
         println!(
-            "{lap:?}: {ok} steps, {refused} refused, worst |V/V0 - 1| = {worst:.1e}, W = {:.4}",
+            "{lap:?}: {ok} steps, {refused} refused, {warned} with a quality warning, worst |V/V0 - 1| = {worst:.1e}, \
+             W = {:.4}, slivers at the last good step {slivers}",
             flow.willmore_energy()
         );
     }

@@ -19,7 +19,8 @@ fn report_json(r: &McfStepReport, willmore: f64) -> String {
         "willmore": willmore, "solver": r.solver.as_str(), "cg_iterations": r.cg_iterations,
         "cg_residual": r.cg_residual, "symbolic_reused": r.symbolic_reused, "analysed": r.analysed,
         "max_displacement": r.max_displacement, "normalization_applied": r.normalization_applied,
-        "warning": r.warning,
+        "warning": r.warning, "slivers": r.slivers, "turned_over": r.turned_over,
+        "quality_warning": r.quality_warning,
     })
     .to_string()
 }

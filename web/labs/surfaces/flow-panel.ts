@@ -25,6 +25,7 @@ export class FlowPanel {
   readonly viewHost = document.createElement('div');
   readonly select = document.createElement('select');
   private readonly numbers = document.createElement('div');
+  private readonly warning = document.createElement('p');
   private readonly status = document.createElement('div');
   private readonly plots: SeriesPlots;
   private worker?: Worker;
@@ -49,7 +50,10 @@ export class FlowPanel {
     head.append(this.select, this.status);
     this.viewHost.className = 'viewport';
     this.numbers.className = 'panel-numbers';
-    this.root.append(head, this.viewHost, this.numbers);
+    this.warning.className = 'panel-warning';
+    this.warning.setAttribute('role', 'status');
+    this.warning.hidden = true;
+    this.root.append(head, this.viewHost, this.numbers, this.warning);
     this.plots = new SeriesPlots(this.root, [
       { key: 'volume', label: 'volume' },
       { key: 'area', label: 'area' },
@@ -151,7 +155,8 @@ export class FlowPanel {
   }
 
   private fail(message: string): void {
-    this.setState('failed', `stopped: ${message} — kept the last good mesh; try a smaller step`);
+    const advice = /last good mesh/.test(message) ? '' : ' — kept the last good mesh; try a smaller step';
+    this.setState('failed', `stopped: ${message}${advice}`);
     const p = this.pending;
     this.pending = undefined;
     p?.resolve();
@@ -178,12 +183,17 @@ export class FlowPanel {
   private showNumbers(): void {
     const r = this.report;
     if (!r) return;
+    // mesh-quality warning of the MCF kernels (decflow_flows::mcf::quality)
+    this.warning.hidden = !r.quality_warning;
+    this.warning.textContent = r.quality_warning ?? '';
+    this.root.dataset.quality = r.quality_warning ? 'degrading' : 'ok';
     const items: [string, string, string][] = [
       ['step', 'step', String(r.step)],
       ['volume', 'volume', fmt(r.volume)],
       ['area', 'area', fmt(r.area)],
       ['willmore', 'W', fmt(r.willmore)],
       ...(r.qc_mean !== undefined ? ([['qc_mean', 'QC mean/max', `${fmt(r.qc_mean, 4)}/${fmt(r.qc_max, 4)}`]] as [string, string, string][]) : []),
+      ...(r.slivers !== undefined ? ([['slivers', 'slivers', String(r.slivers)]] as [string, string, string][]) : []),
       ['solver', 'solver', r.solver ? `${r.solver}${r.solver === 'cg' ? ` (${r.cg_iterations} it)` : r.symbolic_reused ? ' (reused)' : ''}` : '—'],
       ['seconds', 'time', r.seconds === undefined ? '—' : `${(r.seconds * 1000).toFixed(0)} ms`],
     ];

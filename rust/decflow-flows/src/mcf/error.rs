@@ -29,7 +29,37 @@ pub enum FlowError {
     /// The step produced a degenerate surface (area collapsed to 0, volume changed sign,
     /// ...); the message says which.
     Degenerate(String),
+    /// The step turned more than the allowed share of faces over (crumpling,
+    /// [`super::quality`]).
+    Crumpling {
+        /// Faces whose normal turned by more than 90° in this step.
+        turned: usize,
+        /// Number of faces.
+        faces: usize,
+        /// First such face.
+        first: usize,
+        /// The allowed share.
+        limit: f64,
+    },
+    /// The step raised the number of sliver faces above the allowed share
+    /// ([`super::quality`]).
+    Slivers {
+        /// Sliver faces after the step.
+        slivers: usize,
+        /// Sliver faces before the step.
+        before: usize,
+        /// Number of faces.
+        faces: usize,
+        /// First sliver face.
+        first: usize,
+        /// The allowed share.
+        limit: f64,
+    },
 }
+
+/// What the quality refusals suggest.
+const QUALITY_HINT: &str = "the last good mesh is kept; the umbrella operator or the fixed-Laplacian cotan mode keep \
+     triangles regular, a smaller step helps only with crumpling";
 
 impl fmt::Display for FlowError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -45,6 +75,16 @@ impl fmt::Display for FlowError {
                 write!(f, "the step produced a non-finite position at vertex {vertex}")
             }
             FlowError::Degenerate(m) => write!(f, "the step produced a degenerate surface: {m}"),
+            FlowError::Crumpling { turned, faces, first, limit } => write!(
+                f,
+                "the surface is crumpling: {turned} of {faces} faces turned over in this step (more than {:.0} %, first face {first}); {QUALITY_HINT}",
+                limit * 100.0
+            ),
+            FlowError::Slivers { slivers, before, faces, first, limit } => write!(
+                f,
+                "the triangulation is degenerating: {slivers} of {faces} faces would have a corner angle below 1° (was {before}, limit {:.0} %, first face {first}); {QUALITY_HINT}",
+                limit * 100.0
+            ),
         }
     }
 }

@@ -25,6 +25,10 @@
 //! **Timing.** No clock is read inside the crate (wasm32-unknown-unknown has no
 //! `std::time`): [`ImplicitMcf::step_with_marks`] calls back at each [`Phase`] boundary.
 //!
+//! **Guards.** A step is refused with the mesh kept on NaN, collapsed area, a volume of the
+//! wrong sign, and when the triangulation degenerates ([`quality`]: too many faces turned over
+//! in one step, or a growing share of sliver triangles).
+//!
 //! **Colouring / plots.** [`curvature::mean_curvature`] (H, sphere H = 1/r > 0) and
 //! [`curvature::willmore_energy`] (W = Σ H² A, the smoothness measure).
 
@@ -34,10 +38,11 @@ mod normalize;
 mod operators;
 mod options;
 mod pattern;
+pub mod quality;
 mod stepper;
 
 pub use curvature::{mean_curvature, mean_curvature_and_area, willmore_energy};
 pub use error::FlowError;
 pub use operators::laplacian_and_mass;
-pub use options::{Laplacian, McfOptions, Normalization};
+pub use options::{Laplacian, McfOptions, Normalization, DEFAULT_QUALITY_FRACTION, QUALITY_WARNING_FRACTION};
 pub use stepper::{ImplicitMcf, McfStepReport, Phase};

@@ -105,7 +105,27 @@ pub struct McfOptions {
     pub pcg: PcgOptions,
     /// Diagonal shift s added to L (L + sI), e.g. the DDG course's 1e-8 (default 0).
     pub laplacian_shift: f64,
+    /// Refuse a step in which more than this share of the faces turned over (normal turned
+    /// by more than 90°: the surface is crumpling), [`super::quality`]. Default 0.25; 1 or
+    /// more turns the check off. Above [`QUALITY_WARNING_FRACTION`] the step succeeds with a
+    /// `quality_warning`.
+    pub max_flipped_fraction: f64,
+    /// Refuse a step that raises the number of sliver faces (a corner angle below 1°) above
+    /// this share of the faces, [`super::quality`]. Default 0.25; 1 or more turns it off.
+    /// Above [`QUALITY_WARNING_FRACTION`] the step succeeds with a `quality_warning`.
+    pub max_sliver_fraction: f64,
 }
+
+/// Default of [`McfOptions::max_flipped_fraction`] and [`McfOptions::max_sliver_fraction`]:
+/// a quarter of the faces. MCF with large steps legitimately turns and thins many faces of a
+/// coarse real mesh (suzanne, umbrella, t = 100: 12 % turned over in the first step; the
+/// seed's Figure 3 shows MCF degrading a mesh on purpose), so the refusal is kept for the
+/// clear break-down and the warning below flags the degradation early.
+pub const DEFAULT_QUALITY_FRACTION: f64 = 0.25;
+
+/// Share of faces (turned over in the step, or slivers after a step that made more of them)
+/// above which a successful step carries a `quality_warning`.
+pub const QUALITY_WARNING_FRACTION: f64 = 0.05;
 
 impl Default for McfOptions {
     fn default() -> Self {
@@ -118,6 +138,8 @@ impl Default for McfOptions {
             cg_max_ratio: DEFAULT_CG_MAX_RATIO,
             pcg: PcgOptions::default(),
             laplacian_shift: 0.0,
+            max_flipped_fraction: DEFAULT_QUALITY_FRACTION,
+            max_sliver_fraction: DEFAULT_QUALITY_FRACTION,
         }
     }
 }

@@ -4,8 +4,9 @@
 use super::error::FlowError;
 use super::normalize::{centroid, similarity};
 use super::operators::{mass_only, weights_and_mass};
-use super::options::{Laplacian, McfOptions, Normalization};
+use super::options::{Laplacian, McfOptions, Normalization, QUALITY_WARNING_FRACTION};
 use super::pattern::SystemPattern;
+use super::quality;
 use crate::solve::{choose_solver, CholeskySolver, CholeskyStats, Pcg, SolverChoice, SolverKind};
 use decflow_dec::geometry;
 use decflow_dec::TriangleMesh;
@@ -65,6 +66,14 @@ pub struct McfStepReport {
     pub held_vertices: usize,
     /// Largest vertex displacement in this step (after normalisation).
     pub max_displacement: f64,
+    /// Faces with a corner angle below 1° after the step ([`super::quality`]).
+    pub slivers: usize,
+    /// Faces whose normal turned by more than 90° in this step ([`super::quality`]).
+    pub turned_over: usize,
+    /// Set when the triangulation is degrading but not yet refused: more than
+    /// [`super::options::QUALITY_WARNING_FRACTION`] of the faces turned over, or slivers
+    /// above that share and growing.
+    pub quality_warning: Option<String>,
 }
 
 /// Implicit mean curvature flow / implicit fairing of a triangle mesh
@@ -114,6 +123,9 @@ fn validate_options(o: &McfOptions) -> Result<(), FlowError> {
     }
     if o.pcg.max_iterations == 0 {
         return Err(FlowError::InvalidOption("PCG max_iterations must be ≥ 1"));
+    }
+    if !(o.max_flipped_fraction >= 0.0) || !(o.max_sliver_fraction >= 0.0) {
+        return Err(FlowError::InvalidOption("max_flipped_fraction and max_sliver_fraction must be ≥ 0"));
     }
     Ok(())
 }
@@ -473,6 +485,9 @@ impl ImplicitMcf {
             warning: None,
             held_vertices: self.n_held,
             max_displacement: 0.0,
+            slivers: 0,
+            turned_over: 0,
+            quality_warning: None,
         };
         if kind == SolverKind::Cg {
             // warm start from the current positions
@@ -531,6 +546,7 @@ impl ImplicitMcf {
         }
         report.area = area;
         report.volume = geometry::enclosed_volume(&self.mesh, &next)?;
+        self.check_quality(&next, &mut report)?;
         report.max_displacement = next
             .iter()
             .zip(&self.positions)
@@ -540,6 +556,48 @@ impl ImplicitMcf {
         self.steps += 1;
         mark(Phase::Normalized);
         Ok(report)
+    }
+
+    /// The mesh-quality guard ([`super::quality`]) of the step from the current positions to
+    /// `next`; fills `slivers` and `turned_over` of the report.
+    fn check_quality(&self, next: &[[f64; 3]], report: &mut McfStepReport) -> Result<(), FlowError> {
+        let faces = self.mesh.n_faces();
+        let share = |count: usize, fraction: f64| fraction < 1.0 && count as f64 > fraction * faces as f64;
+        let (turned, first) = quality::turned_over_count(&self.mesh, &self.positions, next);
+        let (slivers, first_sliver) = quality::sliver_count(&self.mesh, next);
+        report.turned_over = turned;
+        report.slivers = slivers;
+        let o = &self.options;
+        if share(turned, o.max_flipped_fraction) {
+            return Err(FlowError::Crumpling { turned, faces, first, limit: o.max_flipped_fraction });
+        }
+        let warn = QUALITY_WARNING_FRACTION;
+        if share(slivers, warn.min(o.max_sliver_fraction)) {
+            let (before, _) = quality::sliver_count(&self.mesh, &self.positions);
+            if slivers > before {
+                if share(slivers, o.max_sliver_fraction) {
+                    return Err(FlowError::Slivers {
+                        slivers,
+                        before,
+                        faces,
+                        first: first_sliver,
+                        limit: o.max_sliver_fraction,
+                    });
+                }
+                report.quality_warning = Some(format!(
+                    "the triangulation is degrading: {slivers} of {faces} faces have a corner angle below 1° (was \
+                     {before}); the flow stops above {:.0} %",
+                    o.max_sliver_fraction * 100.0
+                ));
+            }
+        }
+        if report.quality_warning.is_none() && share(turned, warn) {
+            report.quality_warning = Some(format!(
+                "{turned} of {faces} faces turned over in this step; the flow stops above {:.0} %",
+                o.max_flipped_fraction * 100.0
+            ));
+        }
+        Ok(())
     }
 
     fn direct_values_unchanged(&self) -> bool {

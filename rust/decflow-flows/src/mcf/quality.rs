@@ -1,0 +1,86 @@
+//! Mesh-quality guard of the implicit mean curvature flow (issue 8: a flow left running must
+//! stop, with the last good mesh, when the triangulation degenerates — NaN is not the only
+//! failure).
+//!
+//! Two per-face measures, computed after each step in O(|F|):
+//! * **sliver**: a face whose smallest corner angle is below [`SLIVER_ANGLE_DEG`] (1°), or
+//!   that has zero area. Corner angle at a = atan2(|u × v|, u · v), u, v the two edges at a.
+//! * **turned over**: a face whose unit normal turned by more than 90° in this one step,
+//!   n_before · n_after ≤ 0 (an inverted triangle; faces of zero area before are skipped).
+//!
+//! [`super::ImplicitMcf`] refuses a step (the mesh is kept) when more than
+//! `McfOptions::max_flipped_fraction` (default 25 %) of the faces turned over in it (the surface
+//! is crumpling), or when the slivers exceed `McfOptions::max_sliver_fraction` (25 %) of the
+//! faces **and** the step made more of them (a mesh that comes in with slivers may still
+//! flow). Above 5 % ([`super::QUALITY_WARNING_FRACTION`]) the step succeeds with a
+//! `quality_warning` in its report, which the lab and the CLI show.
+//!
+//! Measured (stress run, 642-V noisy sphere, one time unit per step, volume normalisation):
+//! plain cotan MCF keeps its minimum angle near 40° for 100 steps, then degenerates (10° at
+//! step 200, 91 slivers at step 302, W from 12.5 to 4·10⁵ by step 450); the scale-dependent
+//! umbrella degenerates between steps 400 and 600; the umbrella never does.
+
+use decflow_dec::TriangleMesh;
+
+/// Corner angle (degrees) below which a face counts as a sliver.
+pub const SLIVER_ANGLE_DEG: f64 = 1.0;
+
+#[inline]
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+#[inline]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+#[inline]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// True when face `f` at positions `p` is a sliver (module docs).
+pub fn is_sliver(p: &[[f64; 3]], f: [u32; 3]) -> bool {
+    let q = [p[f[0] as usize], p[f[1] as usize], p[f[2] as usize]];
+    let limit = SLIVER_ANGLE_DEG.to_radians();
+    for c in 0..3 {
+        let (u, v) = (sub(q[(c + 1) % 3], q[c]), sub(q[(c + 2) % 3], q[c]));
+        let s = dot(cross(u, v), cross(u, v)).sqrt();
+        // zero area (or a NaN) is a sliver too
+        if !(s > 0.0) || s.atan2(dot(u, v)) < limit {
+            return true;
+        }
+    }
+    false
+}
+
+/// Number of sliver faces and the first one (`usize::MAX` when none).
+pub fn sliver_count(mesh: &TriangleMesh, p: &[[f64; 3]]) -> (usize, usize) {
+    let mut first = usize::MAX;
+    let mut count = 0;
+    for (i, f) in mesh.faces().iter().enumerate() {
+        if is_sliver(p, *f) {
+            count += 1;
+            first = first.min(i);
+        }
+    }
+    (count, first)
+}
+
+/// Number of faces whose normal turned by more than 90° from `before` to `after`, and the
+/// first one (`usize::MAX` when none). Faces of zero area before the step are skipped.
+pub fn turned_over_count(mesh: &TriangleMesh, before: &[[f64; 3]], after: &[[f64; 3]]) -> (usize, usize) {
+    let mut first = usize::MAX;
+    let mut count = 0;
+    for (i, f) in mesh.faces().iter().enumerate() {
+        let n = |p: &[[f64; 3]]| {
+            let [a, b, c] = [p[f[0] as usize], p[f[1] as usize], p[f[2] as usize]];
+            cross(sub(b, a), sub(c, a))
+        };
+        let (n0, n1) = (n(before), n(after));
+        if dot(n0, n0) > 0.0 && !(dot(n0, n1) > 0.0) {
+            count += 1;
+            first = first.min(i);
+        }
+    }
+    (count, first)
+}
