@@ -121,6 +121,9 @@ more than 8,000,000 triangles (\`decflow_dec::obj::{MAX_BYTES, MAX_VERTICES, MAX
 checks the file size before reading). Coordinates must be finite and at most 1e75 in magnitude for
 the metric operators (\`GeometryError::BadCoordinate\`); NaN and infinity are refused by the reader.
 
+Huge meshes through the flows (2.1M and 4M vertices in WASM, flow or clean refusal): [huge-meshes.md](huge-meshes.md),
+produced by \`node scripts/huge-flow.mjs\`.
+
 | input | result | peak memory | time |
 |---|---|---|---|
 ${rows.map((r) => `| ${r.join(' | ')} |`).join('\n')}

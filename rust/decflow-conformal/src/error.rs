@@ -55,6 +55,11 @@ pub enum ConformalError {
     InvalidStep(String),
     /// The step failed; the previous mesh is kept.
     StepFailed { tau: Option<f64>, failure: StepFailure },
+    /// The 4|V|×4|V| Dirac matrix E does not fit in the memory left.
+    TooLarge {
+        /// Bytes it needs.
+        bytes: usize,
+    },
 }
 
 impl fmt::Display for TopologyIssue {
@@ -105,6 +110,12 @@ impl fmt::Display for ConformalError {
                 "conformal flow needs non-degenerate triangles; this mesh has {faces} zero-area or repeated-vertex faces"
             ),
             ConformalError::Geometry(e) => write!(f, "invalid positions: {e}"),
+            ConformalError::TooLarge { bytes } => write!(
+                f,
+                "this mesh is too large for the conformal flow here: its 4|V|×4|V| Dirac matrix needs {:.0} MB, \
+                 more than the memory left (WebAssembly has 4 GB at most)",
+                *bytes as f64 / 1048576.0
+            ),
             ConformalError::InvalidOption(m) => write!(f, "invalid option: {m}"),
             ConformalError::InvalidStep(m) => write!(f, "invalid step: {m}"),
             ConformalError::StepFailed { tau: Some(tau), failure } => write!(

@@ -246,7 +246,7 @@ impl ConformalFlow {
             }
         }
         let pattern = VertexPattern::new(&mesh);
-        let k = pattern.block_matrix();
+        let k = pattern.try_block_matrix().ok_or(ConformalError::TooLarge { bytes: pattern.block_matrix_bytes() })?;
         let s = pattern.scalar_matrix(vec![0.0; pattern.nnz()]);
         let diag_pos = (0..n)
             .map(|i| {

@@ -107,9 +107,26 @@ impl VertexPattern {
 
     /// The 4|V|×4|V| block matrix (module docs) with all values zero.
     pub fn block_matrix(&self) -> CscMatrix<f64> {
+        self.try_block_matrix().expect("memory for the block matrix")
+    }
+
+    /// Bytes of the block matrix's arrays (values, row indices, column pointers).
+    pub fn block_matrix_bytes(&self) -> usize {
+        let nnz = 16 * self.nnz();
+        nnz * (8 + std::mem::size_of::<usize>()) + (4 * self.n() + 1) * std::mem::size_of::<usize>()
+    }
+
+    /// [`Self::block_matrix`], or `None` when its arrays cannot be allocated (a mesh too large
+    /// for the memory left, e.g. on wasm32) instead of aborting.
+    pub fn try_block_matrix(&self) -> Option<CscMatrix<f64>> {
         let n = self.n();
-        let mut cp = Vec::with_capacity(4 * n + 1);
-        let mut ri = Vec::with_capacity(16 * self.nnz());
+        let nnz = 16 * self.nnz();
+        let mut cp: Vec<usize> = Vec::new();
+        let mut ri: Vec<usize> = Vec::new();
+        let mut values: Vec<f64> = Vec::new();
+        cp.try_reserve_exact(4 * n + 1).ok()?;
+        ri.try_reserve_exact(nnz).ok()?;
+        values.try_reserve_exact(nnz).ok()?;
         cp.push(0usize);
         for b in 0..n {
             let rows = &self.row_idx[self.col_ptr[b]..self.col_ptr[b + 1]];
@@ -120,8 +137,8 @@ impl VertexPattern {
                 cp.push(ri.len());
             }
         }
-        let nnz = ri.len();
-        CscMatrix::try_from_csc_data(4 * n, 4 * n, cp, ri, vec![0.0; nnz]).expect("valid block CSC pattern")
+        values.resize(nnz, 0.0);
+        Some(CscMatrix::try_from_csc_data(4 * n, 4 * n, cp, ri, values).expect("valid block CSC pattern"))
     }
 }
 

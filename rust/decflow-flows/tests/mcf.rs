@@ -735,3 +735,33 @@ fn umbrella_flow_keeps_its_triangles_for_a_thousand_steps() {
         assert_eq!(r.slivers, 0);
     }
 }
+
+#[test]
+fn a_factor_that_does_not_fit_is_refused_cleanly_and_auto_falls_back_to_pcg() {
+    use decflow_flows::solve::SolveError;
+    let (mesh, p) = examples::noisy_sphere(3, examples::DEFAULT_NOISE, 7);
+    // forced direct: a clear error, the mesh kept, and the flow usable once the limit is lifted
+    let mut f =
+        ImplicitMcf::new(mesh.clone(), p.clone(), opts(Laplacian::Cotan, Normalization::None, SolverChoice::Direct))
+            .unwrap();
+    f.set_direct_memory_limit(Some(10_000));
+    let t = 100.0 * f.time_unit();
+    let e = f.step(t).unwrap_err();
+    assert!(matches!(e, FlowError::Solve(SolveError::OutOfMemory { .. })), "{e}");
+    assert!(e.to_string().contains("MB, more than the memory left"), "{e}");
+    assert_eq!(f.positions(), &p[..]);
+    f.set_direct_memory_limit(None);
+    let r = f.step(t).unwrap();
+    assert_eq!(r.solver, SolverKind::Direct);
+    // auto at a step that picks the direct solver: PCG instead, with a warning, same result
+    let mut a =
+        ImplicitMcf::new(mesh.clone(), p.clone(), opts(Laplacian::Cotan, Normalization::None, SolverChoice::Auto))
+            .unwrap();
+    a.set_direct_memory_limit(Some(10_000));
+    let ra = a.step(t).unwrap();
+    assert_eq!(ra.solver, SolverKind::Cg);
+    assert!(ra.warning.as_deref().unwrap_or("").contains("does not fit in memory"));
+    let d =
+        a.positions().iter().zip(f.positions()).map(|(x, y)| (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0, f64::max));
+    assert!(d.fold(0.0, f64::max) < 1e-6);
+}

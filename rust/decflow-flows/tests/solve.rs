@@ -228,3 +228,17 @@ fn automatic_choice_follows_the_documented_rule() {
     assert_eq!(SolverKind::Cg.as_str(), "cg");
     assert_eq!(SolverKind::Direct.to_string(), "direct");
 }
+
+#[test]
+fn memory_limit_refuses_the_factor_before_allocating_it() {
+    let (a, _, _) = system(2, 1.0, 3);
+    let mut s = CholeskySolver::new();
+    s.set_memory_limit(Some(1024));
+    let e = s.factor(&a).unwrap_err();
+    assert!(matches!(e, SolveError::OutOfMemory { bytes, .. } if bytes > 1024), "{e}");
+    assert!(e.to_string().contains("WebAssembly has 4 GB at most"), "{e}");
+    assert!(!s.is_factored());
+    s.set_memory_limit(None);
+    s.factor(&a).unwrap();
+    assert!(s.is_factored());
+}

@@ -28,3 +28,16 @@ use wasm_bindgen::prelude::*;
 pub fn kernels_version() -> String {
     decflow_kernels::KERNELS_VERSION.to_string()
 }
+
+/// Bytes of linear memory the module holds now (it only grows; 4 GiB at most on wasm32).
+#[wasm_bindgen(js_name = wasmMemoryBytes)]
+pub fn wasm_memory_bytes() -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        (core::arch::wasm32::memory_size(0) as f64) * 65536.0
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        0.0
+    }
+}

@@ -7,7 +7,7 @@ use super::operators::{mass_only, weights_and_mass};
 use super::options::{Laplacian, McfOptions, Normalization, QUALITY_WARNING_FRACTION};
 use super::pattern::SystemPattern;
 use super::quality;
-use crate::solve::{choose_solver, CholeskySolver, CholeskyStats, Pcg, SolverChoice, SolverKind};
+use crate::solve::{choose_solver, CholeskySolver, CholeskyStats, Pcg, SolveError, SolverChoice, SolverKind};
 use decflow_dec::geometry;
 use decflow_dec::TriangleMesh;
 use nalgebra_sparse::CscMatrix;
@@ -490,18 +490,8 @@ impl ImplicitMcf {
             quality_warning: None,
         };
         if kind == SolverKind::Cg {
-            // warm start from the current positions
-            for i in 0..n {
-                for c in 0..3 {
-                    self.sol[c * n + i] = self.positions[i][c];
-                }
-            }
-            match self.pcg.solve(&self.system, &self.rhs, &mut self.sol, 3, &o.pcg) {
-                Ok(r) => {
-                    report.cg_iterations = r.iterations;
-                    report.cg_residual = r.relative_residual;
-                    mark(Phase::Solved);
-                }
+            match self.solve_cg(&mut report) {
+                Ok(()) => mark(Phase::Solved),
                 Err(e) => {
                     if o.solver == SolverChoice::Auto {
                         report.cg_fallback = true;
@@ -514,18 +504,19 @@ impl ImplicitMcf {
             }
         }
         if kind == SolverKind::Direct {
-            if !self.direct.same_pattern(&self.system) {
-                self.direct.analyse(&self.system)?;
-                report.analysed = true;
-                mark(Phase::Analysed);
+            match self.solve_direct(&mut report, mark) {
+                Ok(()) => {}
+                // auto mode: a factor that does not fit in memory (a huge mesh in WASM) falls
+                // back to PCG, which needs O(nnz) memory
+                Err(SolveError::OutOfMemory { .. }) if o.solver == SolverChoice::Auto && !report.cg_fallback => {
+                    self.direct.clear();
+                    report.solver = SolverKind::Cg;
+                    report.warning = Some("the direct solver's factor does not fit in memory: used PCG".into());
+                    self.solve_cg(&mut report)?;
+                    mark(Phase::Solved);
+                }
+                Err(e) => return Err(e.into()),
             }
-            let info = self.direct.factor(&self.system)?;
-            report.symbolic_reused = !report.analysed && info.symbolic_reused;
-            report.numeric_reused = info.numeric_reused;
-            mark(Phase::Factored);
-            self.sol.copy_from_slice(&self.rhs);
-            self.direct.solve_in_place(&mut self.sol, 3)?;
-            mark(Phase::Solved);
         }
         // new positions; held vertices keep theirs exactly
         let mut next = self.positions.clone();
@@ -598,6 +589,44 @@ impl ImplicitMcf {
             ));
         }
         Ok(())
+    }
+
+    /// PCG on the assembled system, warm-started from the current positions, into `self.sol`.
+    fn solve_cg(&mut self, report: &mut McfStepReport) -> Result<(), SolveError> {
+        let n = self.mesh.n_vertices();
+        for i in 0..n {
+            for c in 0..3 {
+                self.sol[c * n + i] = self.positions[i][c];
+            }
+        }
+        let r = self.pcg.solve(&self.system, &self.rhs, &mut self.sol, 3, &self.options.pcg)?;
+        report.cg_iterations = r.iterations;
+        report.cg_residual = r.relative_residual;
+        Ok(())
+    }
+
+    /// Sparse Cholesky of the assembled system (symbolic analysis reused), into `self.sol`.
+    fn solve_direct(&mut self, report: &mut McfStepReport, mark: &mut dyn FnMut(Phase)) -> Result<(), SolveError> {
+        if !self.direct.same_pattern(&self.system) {
+            self.direct.analyse(&self.system)?;
+            report.analysed = true;
+            mark(Phase::Analysed);
+        }
+        let info = self.direct.factor(&self.system)?;
+        report.symbolic_reused = !report.analysed && info.symbolic_reused;
+        report.numeric_reused = info.numeric_reused;
+        mark(Phase::Factored);
+        self.sol.copy_from_slice(&self.rhs);
+        self.direct.solve_in_place(&mut self.sol, 3)?;
+        mark(Phase::Solved);
+        Ok(())
+    }
+
+    /// Limit for the direct solver's factor (values plus workspace), in bytes; `None` leaves
+    /// it to the allocator (the default). Above it the direct solver fails with
+    /// [`SolveError::OutOfMemory`] and the auto choice falls back to PCG.
+    pub fn set_direct_memory_limit(&mut self, bytes: Option<usize>) {
+        self.direct.set_memory_limit(bytes);
     }
 
     fn direct_values_unchanged(&self) -> bool {

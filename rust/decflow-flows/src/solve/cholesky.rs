@@ -84,6 +84,17 @@ pub struct CholeskySolver {
     solve_mem: Option<(usize, MemBuffer)>,
     factored: bool,
     stats: CholeskyStats,
+    /// Refuse factors (values plus faer's workspace) larger than this many bytes.
+    memory_limit: Option<usize>,
+}
+
+/// Vec of `len` zeros, or [`SolveError::OutOfMemory`] when the allocator says no (on wasm32:
+/// the 4 GiB linear memory cannot grow that far) instead of aborting.
+fn try_zeros(len: usize, what: &'static str) -> Result<Vec<f64>, SolveError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(len).map_err(|_| SolveError::OutOfMemory { what, bytes: len.saturating_mul(8) })?;
+    v.resize(len, 0.0);
+    Ok(v)
 }
 
 impl std::fmt::Debug for CholeskySolver {
@@ -102,6 +113,12 @@ impl CholeskySolver {
     /// An empty solver (nothing analysed yet).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Refuse, with [`SolveError::OutOfMemory`], any factor whose values plus workspace
+    /// exceed `bytes` (`None`: only the allocator decides, the default).
+    pub fn set_memory_limit(&mut self, bytes: Option<usize>) {
+        self.memory_limit = bytes;
     }
 
     /// Running totals (module docs).
@@ -161,10 +178,22 @@ impl CholeskySolver {
         )
         .map_err(|e| SolveError::Analysis(format!("{e:?}")))?;
         let req = sym.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
-        self.factor_mem = Some(MemBuffer::try_new(req).map_err(|_| SolveError::Analysis("out of memory".into()))?);
+        // the factor is the big allocation (1.3 GB for a 2.1M-vertex cotan system): release the
+        // old one first, then allocate fallibly so that a mesh too large for the memory left
+        // gets an error, not an abort
+        self.factor_mem = None;
         self.solve_mem = None;
-        self.l_values.clear();
-        self.l_values.resize(sym.len_val(), 0.0);
+        self.l_values = Vec::new();
+        let bytes = sym.len_val().saturating_mul(8).saturating_add(req.size_bytes());
+        if let Some(limit) = self.memory_limit {
+            if bytes > limit {
+                return Err(SolveError::OutOfMemory { what: "the Cholesky factor", bytes });
+            }
+        }
+        self.factor_mem = Some(
+            MemBuffer::try_new(req).map_err(|_| SolveError::OutOfMemory { what: "the Cholesky workspace", bytes })?,
+        );
+        self.l_values = try_zeros(sym.len_val(), "the Cholesky factor")?;
         self.col_ptr.clear();
         self.col_ptr.extend_from_slice(a.col_offsets());
         self.row_idx.clear();
@@ -255,7 +284,10 @@ impl CholeskySolver {
         let need_new = !matches!(&self.solve_mem, Some((k, _)) if *k == ncols);
         if need_new {
             let req = sym.solve_in_place_scratch::<f64>(ncols, Par::Seq);
-            let buf = MemBuffer::try_new(req).map_err(|_| SolveError::Analysis("out of memory".into()))?;
+            let buf = MemBuffer::try_new(req).map_err(|_| SolveError::OutOfMemory {
+                what: "the Cholesky solve workspace",
+                bytes: req.size_bytes(),
+            })?;
             self.solve_mem = Some((ncols, buf));
         }
         let (_, mem) = self.solve_mem.as_mut().expect("allocated above");

@@ -43,6 +43,13 @@ pub enum SolveError {
     NotFactored,
     /// faer could not complete the symbolic analysis (out of memory, index overflow).
     Analysis(String),
+    /// The factor (or its workspace) does not fit in the memory left or the set limit.
+    OutOfMemory {
+        /// What could not be allocated.
+        what: &'static str,
+        /// Bytes it needs.
+        bytes: usize,
+    },
 }
 
 impl fmt::Display for SolveError {
@@ -68,6 +75,12 @@ impl fmt::Display for SolveError {
             ),
             SolveError::NotFactored => write!(f, "solve called before a successful factorisation"),
             SolveError::Analysis(msg) => write!(f, "symbolic analysis failed: {msg}"),
+            SolveError::OutOfMemory { what, bytes } => write!(
+                f,
+                "{what} needs {:.0} MB, more than the memory left (WebAssembly has 4 GB at most); \
+                 use a smaller mesh, or smaller steps with the iterative solver (cg)",
+                *bytes as f64 / 1048576.0
+            ),
         }
     }
 }
