@@ -16,7 +16,7 @@ const COMMANDS = {
   info: ['topology and diagnostics of an OBJ mesh', './commands/info.mjs'],
   ops: ['DEC operators (d0, d1, hodge stars, cotan Laplacian) of an OBJ mesh', './commands/ops.mjs'],
   mcf: ['implicit mean curvature flow of an OBJ mesh (cotan, umbrella, scale-dependent umbrella)', './commands/mcf.mjs'],
-  conformal: ['conformal curvature flow (spin transformations) of a closed genus-0 OBJ mesh', './commands/conformal.mjs'],
+  conformal: ['conformal curvature flow (spin transformations) of a closed OBJ mesh (any genus)', './commands/conformal.mjs'],
   complex: ['f-vector, Euler characteristic and Betti numbers of a simplicial complex', './commands/complex.mjs'],
 };
 

@@ -1,5 +1,5 @@
 // decflow conformal mesh.obj --step TAU --steps N [--out out.obj] [--json]: conformal curvature
-// flow (Crane, Pinkall, Schröder 2013; flows-spec §4) of a closed genus-0 surface.
+// flow (Crane, Pinkall, Schröder 2013; flows-spec §4) of a closed surface of any genus.
 import { parseArgs } from '../args.mjs';
 import { loadMesh, writeObj } from '../io.mjs';
 import { CliError, guard, loadKernels } from '../wasm.mjs';
@@ -12,7 +12,9 @@ preconditioned by the scalar part of E, with a fall-back to the factorisation; d
 Cholesky of E and inverse iteration, flows-spec §4.2), positions by a cotan Poisson solve, centroid and area kept.
 TAU is the step in curvature space (stable below 1; 0.5 is a large step). JSON: {step, steps: [{step,
 willmore, eigen_residual, eigen_method, qc_mean, qc_max, seconds, phases}], phase_seconds} with step 0 the input.
-Closed genus-0 manifolds only; other surfaces are refused with the reason.
+Closed, connected, oriented manifolds of any genus: on genus g ≥ 1 the 2g handle cycles' periods are
+kept closed too (linearised period conditions; JSON handle_cycles = 2g); other surfaces are refused
+with the reason.
 `;
 
 export async function run(argv, { out }) {
@@ -53,7 +55,7 @@ export async function run(argv, { out }) {
   }
   if (flags.out) writeObj(k, String(flags.out), flow.positions(), faces);
   flow.free();
-  const result = { step: tau, steps: reports, phase_seconds: phaseTotals, ...(failure ? { error: failure } : {}) };
+  const result = { step: tau, handle_cycles: s0.handle_cycles, steps: reports, phase_seconds: phaseTotals, ...(failure ? { error: failure } : {}) };
   if (flags.json) out(JSON.stringify(result) + '\n');
   else {
     const last = reports[reports.length - 1];

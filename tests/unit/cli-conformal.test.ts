@@ -58,10 +58,11 @@ describe('decflow conformal', () => {
     expect(bad.code).toBe(2);
     expect(bad.stderr).toContain('--eigen must be preconditioned or direct');
   });
-  it('refuses a torus (genus 1) with a clear message instead of a wrong result', () => {
-    const r = decflow('conformal', torus, '--step', '0.5');
-    expect(r.code).not.toBe(0);
-    expect(r.stderr).toContain('genus-0');
-    expect(r.stderr).toContain('genus 1');
+  it('flows a torus (genus 1) with the handle constraints: W falls, QC stays near 1', () => {
+    const res = decflowJson('conformal', torus, '--step', '0.5', '--steps', '2');
+    expect(res.handle_cycles).toBe(2);
+    const w = res.steps.map((s: { willmore: number }) => s.willmore);
+    expect(w[2]).toBeLessThanOrEqual(w[0]);
+    for (const s of res.steps.slice(1)) expect(s.qc_mean).toBeLessThan(1.05);
   });
 });

@@ -61,10 +61,25 @@ pub fn project_off(rho: &mut [f64], onb: &[Vec<f64>], area: &[f64]) {
 /// ρ = τ·P(−2H) (flows-spec §4.3 steps 2–4): Willmore direction −2H, projected off
 /// {1, N_x, N_y, N_z} when `constrain`, times τ.
 pub fn willmore_rho(h: &[f64], normals: &[[f64; 3]], area: &[f64], tau: f64, constrain: bool) -> Vec<f64> {
+    willmore_rho_with(h, normals, area, tau, constrain, &[])
+}
+
+/// [`willmore_rho`] with `extra` constraint functions beside {1, N} (the period constraints
+/// of handles, [`crate::periods`]).
+pub fn willmore_rho_with(
+    h: &[f64],
+    normals: &[[f64; 3]],
+    area: &[f64],
+    tau: f64,
+    constrain: bool,
+    extra: &[Vec<f64>],
+) -> Vec<f64> {
     // flows-spec §4.1: ρ̇ = −2H
     let mut rho: Vec<f64> = h.iter().map(|h| -2.0 * h).collect();
     if constrain {
-        let onb = orthonormalize(&constraint_basis(normals), area);
+        let mut basis = constraint_basis(normals);
+        basis.extend_from_slice(extra);
+        let onb = orthonormalize(&basis, area);
         project_off(&mut rho, &onb, area);
     }
     rho.iter_mut().for_each(|r| *r *= tau);

@@ -4,12 +4,11 @@ use decflow_dec::geometry::GeometryError;
 use decflow_flows::SolveError;
 use std::fmt;
 
-/// Why a mesh is refused by [`crate::ConformalFlow::new`] (flows-spec §4.4: only closed
-/// genus-0 surfaces are supported; the genus ≥ 1 integrability conditions are not
-/// implemented).
+/// Why a mesh is refused by [`crate::ConformalFlow::new`]: it must be a closed, connected,
+/// consistently oriented manifold (any genus; genus ≥ 1 needs `project_constraints`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum TopologyIssue {
-    /// Closed orientable manifold of genus ≥ 1.
+    /// Closed orientable manifold of genus ≥ 1 while `project_constraints` is off.
     Genus(i64),
     /// The mesh has boundary loops.
     Boundary { loops: usize },
@@ -43,7 +42,7 @@ pub enum StepFailure {
 /// Errors of [`crate::ConformalFlow`].
 #[derive(Clone, Debug, PartialEq)]
 pub enum ConformalError {
-    /// The mesh is not a closed genus-0 surface (see [`TopologyIssue`]).
+    /// The mesh is not a supported closed surface (see [`TopologyIssue`]).
     UnsupportedTopology(TopologyIssue),
     /// The input has degenerate (zero-area or repeated-vertex) faces.
     DegenerateInput { faces: usize },
@@ -65,7 +64,9 @@ pub enum ConformalError {
 impl fmt::Display for TopologyIssue {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TopologyIssue::Genus(g) => write!(f, "this mesh has genus {g}"),
+            TopologyIssue::Genus(g) => {
+                write!(f, "this mesh has genus {g}, and its handles need the constraints on ρ (project_constraints is off)")
+            }
             TopologyIssue::Boundary { loops } => write!(f, "this mesh has a boundary ({loops} boundary loops)"),
             TopologyIssue::NonManifold { edges, vertices } => write!(
                 f,
@@ -103,7 +104,7 @@ impl fmt::Display for ConformalError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ConformalError::UnsupportedTopology(t) => {
-                write!(f, "conformal flow currently supports closed genus-0 surfaces; {t}")
+                write!(f, "conformal flow supports closed, connected, consistently oriented manifold surfaces; {t}")
             }
             ConformalError::DegenerateInput { faces } => write!(
                 f,

@@ -1,4 +1,4 @@
-//! The conformal Willmore flow stepper (flows-spec §4.3, genus 0).
+//! The conformal Willmore flow stepper (flows-spec §4.3; any genus, handles: [`crate::periods`]).
 //!
 //! One step at the current surface f:
 //! 1. **curvature** — H (signed, flows-spec §0.2), area-weighted unit normals N,
@@ -27,7 +27,7 @@
 //! comparison is with the locally rotated previous normal, not with the previous normal.
 
 use crate::dirac::{assemble_dirac, cross, dot, norm, sub};
-use crate::direction::willmore_rho;
+use crate::direction::{willmore_rho, willmore_rho_with};
 use crate::distortion::{angle_change_deg, face_distortion, mean_max};
 use crate::edges::transformed_edges;
 use crate::eigen::{add_mass_shift, smallest_eigenpair, EigenMethod, EigenOptions};
@@ -36,6 +36,7 @@ use crate::lobpcg::{lobpcg, scalar_part, QuaternionMatrix};
 use crate::normalize::{best_rotation, weighted_centroid};
 use crate::options::ConformalOptions;
 use crate::pattern::VertexPattern;
+use crate::periods::{handle_cycles, period_constraints, Cycle};
 use crate::poisson::PoissonSolver;
 use crate::quaternion::Quaternion;
 use decflow_dec::diagnostics::diagnose;
@@ -136,8 +137,8 @@ pub struct ConformalStepReport {
     pub symbolic_reused: bool,
 }
 
-/// Conformal curvature flow (Crane, Pinkall, Schröder 2013) of a closed genus-0 triangle
-/// mesh by discrete spin transformations (module docs; flows-spec §4).
+/// Conformal curvature flow (Crane, Pinkall, Schröder 2013) of a closed triangle mesh of any
+/// genus by discrete spin transformations (module docs; flows-spec §4).
 pub struct ConformalFlow {
     mesh: TriangleMesh,
     input: Vec<[f64; 3]>,
@@ -152,6 +153,10 @@ pub struct ConformalFlow {
     prec: CholeskySolver,
     /// Steps whose LOBPCG did not converge and fell back to the factorisation of K.
     fallbacks: usize,
+    /// The 2g handle cycles (genus ≥ 1), E₀ + σM and its factorisation ([`crate::periods`]).
+    cycles: Vec<Cycle>,
+    period_k: Option<CscMatrix<f64>>,
+    period_solver: CholeskySolver,
     poisson: PoissonSolver,
     referenced: Vec<bool>,
     a0: f64,
@@ -186,8 +191,8 @@ fn face_cross(mesh: &TriangleMesh, p: &[[f64; 3]]) -> Vec<[f64; 3]> {
         .collect()
 }
 
-/// Checks that `mesh` is a closed, connected, consistently oriented genus-0 manifold
-/// without degenerate faces (flows-spec §4.4: genus ≥ 1 needs conditions not implemented).
+/// Checks that `mesh` is a closed, connected, consistently oriented manifold without
+/// degenerate faces (any genus: handles get the period constraints, [`crate::periods`]).
 ///
 /// Errors: [`ConformalError::UnsupportedTopology`], [`ConformalError::DegenerateInput`],
 /// [`ConformalError::Geometry`].
@@ -216,7 +221,7 @@ pub fn check_supported(mesh: &TriangleMesh, positions: &[[f64; 3]]) -> Result<()
         return Err(ConformalError::UnsupportedTopology(TopologyIssue::Components(info.components.len())));
     }
     match info.genus {
-        Some(0) => Ok(()),
+        Some(g) if g >= 0 => Ok(()),
         Some(g) => Err(ConformalError::UnsupportedTopology(TopologyIssue::Genus(g))),
         None => Err(ConformalError::UnsupportedTopology(TopologyIssue::NonManifold { edges: 0, vertices: 0 })),
     }
@@ -227,9 +232,8 @@ impl ConformalFlow {
     /// ([`check_supported`]), builds the fixed sparsity patterns and the state (H, N, A, W).
     /// No factorisation yet. Vertices in no face are allowed and never move.
     ///
-    /// Errors: [`ConformalError::UnsupportedTopology`] ("conformal flow currently supports
-    /// closed genus-0 surfaces; this mesh has genus g", boundary, non-manifold, several
-    /// components, inconsistent orientation), [`ConformalError::DegenerateInput`],
+    /// Errors: [`ConformalError::UnsupportedTopology`] (boundary, non-manifold, several
+    /// components, inconsistent orientation; genus ≥ 1 with `project_constraints` off), [`ConformalError::DegenerateInput`],
     /// [`ConformalError::Geometry`], [`ConformalError::InvalidOption`].
     pub fn new(
         mesh: TriangleMesh,
@@ -238,6 +242,10 @@ impl ConformalFlow {
     ) -> Result<Self, ConformalError> {
         options.validate().map_err(ConformalError::InvalidOption)?;
         check_supported(&mesh, &positions)?;
+        let cycles = handle_cycles(&mesh);
+        if !cycles.is_empty() && !options.project_constraints {
+            return Err(ConformalError::UnsupportedTopology(TopologyIssue::Genus(cycles.len() as i64 / 2)));
+        }
         let n = mesh.n_vertices();
         let mut referenced = vec![false; n];
         for f in mesh.faces() {
@@ -248,6 +256,11 @@ impl ConformalFlow {
         let pattern = VertexPattern::new(&mesh);
         let k = pattern.try_block_matrix().ok_or(ConformalError::TooLarge { bytes: pattern.block_matrix_bytes() })?;
         let s = pattern.scalar_matrix(vec![0.0; pattern.nnz()]);
+        let period_k = if cycles.is_empty() {
+            None
+        } else {
+            Some(pattern.try_block_matrix().ok_or(ConformalError::TooLarge { bytes: pattern.block_matrix_bytes() })?)
+        };
         let diag_pos = (0..n)
             .map(|i| {
                 let (base, stride) = pattern.block_offset(pattern.diag[i], i);
@@ -271,6 +284,9 @@ impl ConformalFlow {
             s,
             prec: CholeskySolver::new(),
             fallbacks: 0,
+            period_k,
+            cycles,
+            period_solver: CholeskySolver::new(),
             poisson,
             referenced,
             a0,
@@ -376,6 +392,29 @@ impl ConformalFlow {
         willmore_rho(&self.h, &self.normals, &self.area, tau, self.options.project_constraints)
     }
 
+    /// The 6g period-constraint functions at the current positions (genus ≥ 1; empty for
+    /// genus 0), [`crate::periods`].
+    fn period_basis(&mut self) -> Result<Vec<Vec<f64>>, SolveError> {
+        match self.period_k.as_mut() {
+            Some(k0) if self.options.project_constraints && self.options.handle_constraints => period_constraints(
+                &self.mesh,
+                &self.positions,
+                &self.pattern,
+                &self.diag_pos,
+                &self.cycles,
+                &self.area,
+                k0,
+                &mut self.period_solver,
+            ),
+            _ => Ok(Vec::new()),
+        }
+    }
+
+    /// Number of handle cycles (2g) whose periods the flow constrains.
+    pub fn handle_cycles(&self) -> usize {
+        self.cycles.len()
+    }
+
     /// One conformal Willmore step of size τ (flows-spec §4.3; τ ≈ 0.5 works best, τ < 1).
     ///
     /// Errors: [`ConformalError::InvalidStep`], [`ConformalError::StepFailed`] (mesh kept).
@@ -394,7 +433,10 @@ impl ConformalFlow {
         if !tau.is_finite() {
             return Err(ConformalError::InvalidStep(format!("τ = {tau} is not finite")));
         }
-        let rho = self.willmore_rho(tau);
+        let extra = self
+            .period_basis()
+            .map_err(|error| Self::fail(Some(tau), StepFailure::Solver { phase: "curvature", error }))?;
+        let rho = willmore_rho_with(&self.h, &self.normals, &self.area, tau, self.options.project_constraints, &extra);
         mark(Phase::Curvature);
         self.transform(rho, Some(tau), mark)
     }

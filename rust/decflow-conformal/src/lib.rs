@@ -18,10 +18,11 @@
 //! * [`distortion`] — QC distortion and corner-angle change relative to the input (§8);
 //! * [`ConformalFlow`] — the stepper with phase marks and guards; [`bench`](mod@bench) — benchmark cases.
 //!
-//! **Supported input**: closed, connected, consistently oriented genus-0 manifolds without
-//! degenerate faces. Genus ≥ 1 is refused with a clear error ([`ConformalError`]): the
-//! 2013 paper's extra integrability conditions for handles (flows-spec §4.4) are not
-//! implemented, and with only {1, N} the flow of tori breaks down.
+//! **Supported input**: closed, connected, consistently oriented manifolds of any genus
+//! without degenerate faces; other meshes get a clear error ([`ConformalError`]). On genus
+//! g ≥ 1 the flow direction is also projected off the linearised period conditions of the 2g
+//! handle cycles ([`periods`]; our derivation of the 2013 paper's integrability conditions,
+//! flows-spec §4.4), without which the flow of tori breaks down.
 //!
 //! Sparse linear algebra: [`decflow_flows::CholeskySolver`] (faer sparse Cholesky, symbolic
 //! analysis once per pattern). No clock is read and no thread is started (wasm32).
@@ -42,6 +43,7 @@ pub mod lobpcg;
 pub mod normalize;
 mod options;
 pub mod pattern;
+pub mod periods;
 pub mod poisson;
 pub mod quaternion;
 

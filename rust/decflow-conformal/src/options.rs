@@ -15,6 +15,9 @@ pub struct ConformalOptions {
     /// Rotate each result onto the previous positions (Kabsch, area-weighted) to remove the
     /// global rotation of the λq freedom (flows-spec §4.7) [true].
     pub align_rotation: bool,
+    /// On genus ≥ 1, also project ρ̇ off the linearised period conditions of the 2g handle
+    /// cycles ([`crate::periods`]) [true]. When false, genus ≥ 1 is refused.
+    pub handle_constraints: bool,
     /// Fail the step when the eigen residual (unit-sphere units) exceeds this [1e-6].
     pub max_eigen_residual: f64,
     /// Fail the step when W grows by more than this, relatively [0.01]; `f64::INFINITY`
@@ -30,6 +33,7 @@ impl Default for ConformalOptions {
         ConformalOptions {
             eigen: EigenOptions::default(),
             project_constraints: true,
+            handle_constraints: true,
             normalize: true,
             align_rotation: true,
             max_eigen_residual: 1e-6,

@@ -355,11 +355,14 @@ fn spot_flows_without_inversions() {
 
 #[test]
 fn unsupported_meshes_get_clear_errors() {
+    // a torus flows with the handle constraints (below); without any constraints it is refused
     let (m, p) = torus(1.0, 0.4, 24, 12).unwrap();
-    let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("torus refused");
+    let off = ConformalOptions { project_constraints: false, ..Default::default() };
+    let e = ConformalFlow::new(m.clone(), p.clone(), off).err().expect("torus refused");
     let msg = e.to_string();
-    assert!(msg.contains("closed genus-0") && msg.contains("genus 1"), "{msg}");
+    assert!(msg.contains("genus 1") && msg.contains("constraints"), "{msg}");
     assert_eq!(e, ConformalError::UnsupportedTopology(TopologyIssue::Genus(1)));
+    assert_eq!(ConformalFlow::new(m, p, ConformalOptions::default()).unwrap().handle_cycles(), 2);
 
     let (m, p) = grid(4, 4);
     let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("disc refused");
@@ -503,4 +506,106 @@ fn preconditioned_falls_back_to_the_factorisation() {
     let mut g = ConformalFlow::new(m, p, with_method(EigenMethod::Krylov)).unwrap();
     let rg = g.step(0.5).unwrap();
     assert!((r.willmore - rg.willmore).abs() <= 1e-10 * rg.willmore);
+}
+
+// ---- genus ≥ 1: period constraints of the handles (decflow_conformal::periods) ----
+
+/// Torus of revolution R = 1, r = 0.5 whose tube radius carries bumps r(1 + amp·sin 5u·cos 3v).
+fn bumpy_torus(nu: usize, nv: usize, amp: f64) -> (TriangleMesh, Vec<[f64; 3]>) {
+    let (big, small) = (1.0, 0.5);
+    let (m, mut p) = torus(big, small, nu, nv).unwrap();
+    for q in p.iter_mut() {
+        let u = q[1].atan2(q[0]);
+        let v = q[2].atan2((q[0] * q[0] + q[1] * q[1]).sqrt() - big);
+        let r = small * (1.0 + amp * (5.0 * u).sin() * (3.0 * v).cos());
+        let rr = big + r * v.cos();
+        *q = [rr * u.cos(), rr * u.sin(), r * v.sin()];
+    }
+    (m, p)
+}
+
+#[test]
+fn tree_cotree_finds_a_homology_basis_of_the_torus() {
+    use decflow_conformal::periods::handle_cycles;
+    assert!(handle_cycles(&icosphere(2).0).is_empty());
+    let (m, p) = torus(1.0, 0.4, 24, 12).unwrap();
+    let cycles = handle_cycles(&m);
+    assert_eq!(cycles.len(), 2);
+    // each cycle is closed (every vertex has even degree in it) and the two windings around the
+    // z-axis (u) and around the tube (v) form a unimodular matrix: a basis of H1 = Z²
+    let angle = |q: [f64; 3]| (q[1].atan2(q[0]), q[2].atan2((q[0] * q[0] + q[1] * q[1]).sqrt() - 1.0));
+    let wrap = |d: f64| (d + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+    let mut w = [[0.0f64; 2]; 2];
+    for (ci, c) in cycles.iter().enumerate() {
+        let mut degree = vec![0i32; m.n_vertices()];
+        for &(e, s) in c {
+            assert!(s == 1.0 || s == -1.0);
+            let [a, b] = m.edges()[e];
+            degree[a as usize] += 1;
+            degree[b as usize] += 1;
+            let (from, to) = if s > 0.0 { (a, b) } else { (b, a) };
+            let (ua, va) = angle(p[from as usize]);
+            let (ub, vb) = angle(p[to as usize]);
+            w[ci][0] += wrap(ub - ua);
+            w[ci][1] += wrap(vb - va);
+        }
+        assert!(degree.iter().all(|d| d % 2 == 0), "cycle {ci} is not closed");
+    }
+    let turns = w.map(|r| r.map(|x| (x / (2.0 * std::f64::consts::PI)).round() as i64));
+    let det = turns[0][0] * turns[1][1] - turns[0][1] * turns[1][0];
+    assert_eq!(det.abs(), 1, "windings {turns:?}");
+}
+
+#[test]
+fn period_constraints_make_the_torus_steps_integrable() {
+    // flows-spec §4.4 measured the breakdown with {1, N} only (QC ≈ 400 on a torus); with the
+    // linearised period conditions the transformed edges close up: the Poisson misfit (edges
+    // the positions cannot realise) is an order of magnitude smaller at the same step
+    let run = |handles: bool, tau: f64| {
+        let (m, p) = bumpy_torus(64, 32, 0.15);
+        let o = ConformalOptions { handle_constraints: handles, ..Default::default() };
+        ConformalFlow::new(m, p, o).unwrap().step(tau).unwrap()
+    };
+    for tau in [0.1, 0.05] {
+        let (with, without) = (run(true, tau), run(false, tau));
+        assert!(
+            without.poisson_misfit > 5.0 * with.poisson_misfit,
+            "τ {tau}: {} vs {}",
+            without.poisson_misfit,
+            with.poisson_misfit
+        );
+        assert!(without.qc_mean - 1.0 > 4.0 * (with.qc_mean - 1.0));
+    }
+}
+
+#[test]
+fn bumpy_torus_flows_to_a_smooth_torus_and_stays_conformal() {
+    let (m, p) = bumpy_torus(64, 32, 0.15);
+    let mut f = flow(&m, &p);
+    let w0 = f.willmore();
+    let mut w = w0;
+    let mut last = None;
+    for s in 0..6 {
+        let r = f.step(0.5).unwrap_or_else(|e| panic!("step {s}: {e}"));
+        assert!(r.willmore < w, "step {s}: W {} → {}", w, r.willmore);
+        assert!(r.qc_mean < 1.06 && r.qc_max < 1.2, "step {s}: QC {}/{}", r.qc_mean, r.qc_max);
+        w = r.willmore;
+        last = Some(r);
+    }
+    let r = last.unwrap();
+    // W of a torus is at least 2π² (Marques–Neves); this one settles near its smooth
+    // conformal-class neighbour (the R/r = 2 torus has W ≈ 22.71 at this resolution)
+    assert!(w0 > 40.0 && w < 23.5 && w > 2.0 * std::f64::consts::PI.powi(2), "W {w0} → {w}");
+    assert!(r.poisson_misfit < 1e-3, "misfit {}", r.poisson_misfit);
+    // without the handle constraints the same run breaks down (QC blows up or a step fails)
+    let o = ConformalOptions { handle_constraints: false, ..Default::default() };
+    let mut g = ConformalFlow::new(m, p, o).unwrap();
+    let mut worst = 1.0f64;
+    for _ in 0..6 {
+        match g.step(0.5) {
+            Ok(r) => worst = worst.max(r.qc_max),
+            Err(_) => break,
+        }
+    }
+    assert!(worst > 5.0 || g.steps() < 6, "unconstrained: QC max {worst}, {} steps", g.steps());
 }

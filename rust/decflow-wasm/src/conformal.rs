@@ -34,8 +34,9 @@ fn report_json(r: &ConformalStepReport, phases: Map<String, Value>) -> String {
     .to_string()
 }
 
-/// Conformal Willmore flow of a closed genus-0 surface. The constructor throws a readable error for
-/// other surfaces (boundary, several components, non-manifold, genus ≥ 1).
+/// Conformal Willmore flow of a closed, connected, oriented surface of any genus (handles get the
+/// period constraints). The constructor throws a readable error for other surfaces (boundary,
+/// several components, non-manifold, inconsistent orientation).
 #[wasm_bindgen]
 pub struct ConformalSurfaceFlow {
     inner: ConformalFlow,
@@ -97,7 +98,7 @@ impl ConformalSurfaceFlow {
         let volume = decflow_kernels::dec::geometry::enclosed_volume(self.inner.mesh(), self.inner.positions())
             .unwrap_or(f64::NAN);
         json!({"step": self.inner.steps(), "willmore": self.inner.willmore(), "area": self.inner.target_area(),
-            "volume": volume, "qc_mean": 1.0, "qc_max": 1.0})
+            "volume": volume, "qc_mean": 1.0, "qc_max": 1.0, "handle_cycles": self.inner.handle_cycles()})
         .to_string()
     }
 
