@@ -124,8 +124,30 @@ test('conformal flow beside cotan MCF on a bumpy sphere: W falls towards 4π and
   expect(Number(qc)).toBeLessThan(1.05);
 });
 
-test('a torus in the conformal panel gets a clear message, not a wrong result', async ({ page }) => {
-  await page.goto('./#/surfaces?mesh=torus&ops=conformal&t=1');
+test('a bumpy torus (genus 1) in the conformal panel: W falls, the triangulation stays conformal', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('./#/surfaces?mesh=bumpy-torus&ops=conformal&tau=0.5');
+  await ready(page, 1);
+  const ws = [await metric(page, 0, 'willmore')];
+  for (let s = 1; s <= 3; s++) {
+    await page.click('#surface-step');
+    await expect(panel(page, 0)).toHaveAttribute('data-steps', String(s), { timeout: 60_000 });
+    ws.push(await metric(page, 0, 'willmore'));
+  }
+  for (let s = 1; s < ws.length; s++) expect(ws[s]).toBeLessThan(ws[s - 1]);
+  // W of any torus is at least 2π² ≈ 19.74; this one falls from ≈ 48 to ≈ 23
+  expect(ws[3]).toBeGreaterThan(2 * Math.PI ** 2);
+  expect(ws[3]).toBeLessThan(0.6 * ws[0]);
+  const qc = await panel(page, 0).locator('[data-metric="qc_mean"]').getAttribute('data-value');
+  expect(Number(qc)).toBeLessThan(1.06);
+  await expect(panel(page, 0)).toHaveAttribute('data-state', 'idle');
+});
+
+test('an open mesh in the conformal panel gets a clear message, not a wrong result', async ({ page }) => {
+  await page.goto('./#/surfaces?mesh=noisy-sphere&ops=conformal&t=1');
+  await ready(page, 1);
+  const grid = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n';
+  await page.locator('#lab-surfaces input[type=file]').setInputFiles({ name: 'square.obj', mimeType: 'text/plain', buffer: Buffer.from(grid) });
   await expect(panel(page, 0)).toHaveAttribute('data-state', 'failed');
-  await expect(panel(page, 0).locator('.panel-status')).toContainText('genus');
+  await expect(panel(page, 0).locator('.panel-status')).toContainText('boundary');
 });

@@ -9,6 +9,7 @@ export const EXAMPLES: Record<string, { label: string; make: (k: Kernels) => Mes
   'noisy-sphere-41k': { label: 'noisy sphere (41k V)', make: (k) => k.exampleSurface('noisy-sphere', 6) },
   'noisy-sphere-164k': { label: 'noisy sphere (164k V)', make: (k) => k.exampleSurface('noisy-sphere', 7) },
   torus: { label: 'smooth torus (4.6k V)', make: (k) => k.torusMesh(1, 0.4, 96, 48) },
+  'bumpy-torus': { label: 'bumpy torus (2k V, genus 1)', make: (k) => k.exampleSurface('bumpy-torus', 4) },
 };
 
 export function loadExample(k: Kernels, id: string): Mesh {

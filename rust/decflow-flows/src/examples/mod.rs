@@ -97,6 +97,23 @@ pub fn noisy_torus(nu: usize, nv: usize, amplitude: f64, seed: u64) -> (Triangle
     (mesh, p)
 }
 
+/// Torus of revolution, major radius 1, minor radius 0.5, `nu` × `nv` vertices, whose tube
+/// radius carries smooth bumps: r(u, v) = 0.5·(1 + 0.15 sin 5u cos 3v) (u around the z-axis, v
+/// around the tube). Genus 1 and low-frequency: the conformal flow smooths it back towards a
+/// torus of revolution.
+pub fn bumpy_torus(nu: usize, nv: usize) -> (TriangleMesh, Vec<[f64; 3]>) {
+    let (big_r, small) = (1.0, 0.5);
+    let (mesh, mut p) = surfaces::torus(big_r, small, nu.max(3), nv.max(3)).expect("nu, nv ≥ 3");
+    for q in &mut p {
+        let u = q[1].atan2(q[0]);
+        let v = q[2].atan2((q[0] * q[0] + q[1] * q[1]).sqrt() - big_r);
+        let r = small * (1.0 + 0.15 * (5.0 * u).sin() * (3.0 * v).cos());
+        let rr = big_r + r * v.cos();
+        *q = [rr * u.cos(), rr * u.sin(), r * v.sin()];
+    }
+    (mesh, p)
+}
+
 /// Bump directions (not normalised here), amplitudes and widths of [`bumpy_blob`].
 const BUMPS: [([f64; 3], f64, f64); 6] = [
     ([1.0, 0.2, 0.1], 0.35, 0.18),
@@ -147,18 +164,21 @@ pub enum Example {
     NoisyTorus,
     /// [`bumpy_blob`].
     BumpyBlob,
+    /// [`bumpy_torus`].
+    BumpyTorus,
 }
 
 impl Example {
     /// All examples, in menu order.
-    pub const ALL: [Example; 3] = [Example::NoisySphere, Example::NoisyTorus, Example::BumpyBlob];
+    pub const ALL: [Example; 4] = [Example::NoisySphere, Example::NoisyTorus, Example::BumpyBlob, Example::BumpyTorus];
 
-    /// `"noisy-sphere"`, `"noisy-torus"`, `"bumpy-blob"`.
+    /// `"noisy-sphere"`, `"noisy-torus"`, `"bumpy-blob"`, `"bumpy-torus"`.
     pub fn name(self) -> &'static str {
         match self {
             Example::NoisySphere => "noisy-sphere",
             Example::NoisyTorus => "noisy-torus",
             Example::BumpyBlob => "bumpy-blob",
+            Example::BumpyTorus => "bumpy-torus",
         }
     }
 
@@ -176,6 +196,7 @@ impl Example {
             Example::NoisySphere => noisy_sphere(res, DEFAULT_NOISE, 7),
             Example::NoisyTorus => noisy_torus(4 << res, 2 << res, DEFAULT_NOISE, 7),
             Example::BumpyBlob => bumpy_blob(res),
+            Example::BumpyTorus => bumpy_torus(4 << res, 2 << res),
         }
     }
 }
