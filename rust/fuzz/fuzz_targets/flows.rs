@@ -1,4 +1,4 @@
-//! Bytes → a small random mesh or polygon → the flows' entry points. Each step either succeeds with
+//! Bytes → a small random mesh or polygon → the flows' entry points (curves, MCF, conformal). Each step either succeeds with
 //! finite positions or returns an error; nothing may panic.
 #![no_main]
 use decflow_curves::{IsometricFlow, IsometricMode, Polygon, PositionFlow};
@@ -39,6 +39,13 @@ fuzz_target!(|data: &[u8]| {
         let p: Vec<[f64; 3]> = rest[1..need].chunks_exact(6).map(|c| [coord(&c[0..2]), coord(&c[2..4]), coord(&c[4..6])]).collect();
         let faces: Vec<[u32; 3]> = rest[need..].chunks_exact(3).take(48).map(|c| [c[0] as u32 % nv as u32, c[1] as u32 % nv as u32, c[2] as u32 % nv as u32]).collect();
         let Ok(mesh) = TriangleMesh::new(nv, faces) else { return };
+        // the conformal flow: refused (topology, degenerate faces) or a step with finite positions
+        if let Ok(mut c) = decflow_conformal::ConformalFlow::new(mesh.clone(), p.clone(), Default::default()) {
+            let tau = (head[1] as f64 + 1.0) / 256.0;
+            if c.step(tau).is_ok() {
+                assert!(c.positions().iter().flatten().all(|x| x.is_finite()));
+            }
+        }
         let lap = [Laplacian::Cotan, Laplacian::Umbrella, Laplacian::ScaleUmbrella][head[1] as usize % 3];
         let mut o = McfOptions::with_laplacian(lap);
         o.normalization = [Normalization::None, Normalization::Center, Normalization::Volume, Normalization::Area][(head[1] / 3) as usize % 4];
