@@ -353,6 +353,9 @@ impl ConformalFlow {
     /// Errors: [`ConformalError::InvalidOption`].
     pub fn set_options(&mut self, options: ConformalOptions) -> Result<(), ConformalError> {
         options.validate().map_err(ConformalError::InvalidOption)?;
+        if !self.cycles.is_empty() && !options.project_constraints {
+            return Err(ConformalError::InvalidOption("a surface with handles needs project_constraints"));
+        }
         self.options = options;
         Ok(())
     }

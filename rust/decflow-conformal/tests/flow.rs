@@ -362,7 +362,9 @@ fn unsupported_meshes_get_clear_errors() {
     let msg = e.to_string();
     assert!(msg.contains("genus 1") && msg.contains("constraints"), "{msg}");
     assert_eq!(e, ConformalError::UnsupportedTopology(TopologyIssue::Genus(1)));
-    assert_eq!(ConformalFlow::new(m, p, ConformalOptions::default()).unwrap().handle_cycles(), 2);
+    let mut t = ConformalFlow::new(m, p, ConformalOptions::default()).unwrap();
+    assert_eq!(t.handle_cycles(), 2);
+    assert!(matches!(t.set_options(off), Err(ConformalError::InvalidOption(_))));
 
     let (m, p) = grid(4, 4);
     let e = ConformalFlow::new(m, p, ConformalOptions::default()).err().expect("disc refused");
