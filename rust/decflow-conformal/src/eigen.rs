@@ -198,7 +198,7 @@ fn converged(residual: f64, _previous: f64, tolerance: f64) -> bool {
 }
 
 /// M-weighted inner product of two 4|V| vectors.
-fn mdot(mass: &[f64], x: &[f64], y: &[f64]) -> f64 {
+pub(crate) fn mdot(mass: &[f64], x: &[f64], y: &[f64]) -> f64 {
     let mut s = 0.0;
     for (i, &m) in mass.iter().enumerate() {
         let (a, b) = (&x[4 * i..4 * i + 4], &y[4 * i..4 * i + 4]);

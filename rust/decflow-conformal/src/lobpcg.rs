@@ -21,7 +21,7 @@
 //! method ([`crate::eigen::smallest_eigenpair`]) when it has not converged within
 //! `max_iterations` (the step then costs what it did before).
 
-use crate::eigen::EigenResult;
+use crate::eigen::{mdot, EigenResult};
 use crate::pattern::VertexPattern;
 use decflow_flows::{CholeskySolver, SolveError};
 use nalgebra_sparse::CscMatrix;
@@ -98,16 +98,6 @@ impl QuaternionMatrix {
             }
         }
     }
-}
-
-/// M-weighted inner product of two interleaved 4|V| vectors.
-fn mdot(mass: &[f64], x: &[f64], y: &[f64]) -> f64 {
-    let mut s = 0.0;
-    for (i, &m) in mass.iter().enumerate() {
-        let (a, b) = (&x[4 * i..4 * i + 4], &y[4 * i..4 * i + 4]);
-        s += m * (a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-    }
-    s
 }
 
 /// LOBPCG for the smallest eigenpair of K x = θ M x (module docs), K = E + σM assembled

@@ -20,23 +20,11 @@
 //! step 200, 91 slivers at step 302, W from 12.5 to 4·10⁵ by step 450); the scale-dependent
 //! umbrella degenerates between steps 400 and 600; the umbrella never does.
 
+use super::operators::{cross, dot, sub};
 use decflow_dec::TriangleMesh;
 
 /// Corner angle (degrees) below which a face counts as a sliver.
 pub const SLIVER_ANGLE_DEG: f64 = 1.0;
-
-#[inline]
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
-#[inline]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
 
 /// True when face `f` at positions `p` is a sliver (module docs).
 pub fn is_sliver(p: &[[f64; 3]], f: [u32; 3]) -> bool {
