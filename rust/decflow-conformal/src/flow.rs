@@ -389,8 +389,9 @@ impl ConformalFlow {
         self.steps = 0;
     }
 
-    /// The curvature change ρ = τ·P(−2H) the next [`Self::step`] would use
-    /// (flows-spec §4.3 steps 1–4).
+    /// The curvature change ρ = τ·P(−2H) with P the projection off {1, N} (flows-spec §4.3
+    /// steps 1–4): what the next [`Self::step`] uses on genus 0. On a surface with handles the
+    /// step also projects off the period conditions ([`crate::periods`]), which need a solve.
     pub fn willmore_rho(&self, tau: f64) -> Vec<f64> {
         willmore_rho(&self.h, &self.normals, &self.area, tau, self.options.project_constraints)
     }

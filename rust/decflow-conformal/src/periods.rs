@@ -121,18 +121,6 @@ pub fn handle_cycles(mesh: &TriangleMesh) -> Vec<Cycle> {
     cycles
 }
 
-/// The sum Σ σ e over a cycle at positions `p` (the period of df; zero for any closed cycle).
-pub fn cycle_sum(mesh: &TriangleMesh, edge_vectors: &[[f64; 3]], cycle: &Cycle) -> [f64; 3] {
-    let _ = mesh;
-    let mut s = [0.0; 3];
-    for &(e, sign) in cycle {
-        for k in 0..3 {
-            s[k] += sign * edge_vectors[e][k];
-        }
-    }
-    s
-}
-
 /// The 6g period-constraint functions c/A (module docs) at positions `p`, for the cycles of
 /// [`handle_cycles`]. `k0` must have the pattern of `pattern.block_matrix()`; it is overwritten
 /// with E₀ + σM_V and factored in `solver` (symbolic analysis reused across calls).
