@@ -13,6 +13,7 @@
 //! (4a + r, 4b + c) lives at `16·ptr[b] + c·4·deg(b) + 4·k + r`, where k is the rank of a
 //! in b's sorted neighbour list and deg(b) its length.
 
+use decflow_dec::adjacency::AdjacencyPattern;
 use decflow_dec::TriangleMesh;
 use nalgebra_sparse::CscMatrix;
 
@@ -36,32 +37,12 @@ impl VertexPattern {
     /// The pattern of `mesh` (self-loop edges, i.e. faces with a repeated vertex, must have
     /// been rejected by the caller; they get the diagonal slot).
     pub fn new(mesh: &TriangleMesh) -> Self {
-        let n = mesh.n_vertices();
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        col_ptr.push(0usize);
-        let mut row_idx = Vec::with_capacity(n + 2 * mesh.n_edges());
-        let mut diag = vec![0usize; n];
-        let mut col: Vec<usize> = Vec::new();
-        for v in 0..n {
-            col.clear();
-            col.push(v);
-            for &e in mesh.vertex_edges(v) {
-                let [a, b] = mesh.edges()[e as usize];
-                col.push(if a as usize == v { b as usize } else { a as usize });
-            }
-            col.sort_unstable();
-            col.dedup();
-            let start = row_idx.len();
-            diag[v] = start + col.binary_search(&v).expect("diagonal is in its column");
-            row_idx.extend_from_slice(&col);
-            col_ptr.push(row_idx.len());
-        }
-        let find = |row: usize, c: usize| -> usize {
-            let s = col_ptr[c];
-            s + row_idx[s..col_ptr[c + 1]].binary_search(&row).expect("adjacent pair is in the pattern")
-        };
-        let edge =
-            mesh.edges().iter().map(|&[a, b]| [find(a as usize, b as usize), find(b as usize, a as usize)]).collect();
+        let p = AdjacencyPattern::new(mesh);
+        let edge = mesh
+            .edges()
+            .iter()
+            .map(|&[a, b]| [p.position(a as usize, b as usize), p.position(b as usize, a as usize)])
+            .collect();
         let face = mesh
             .faces()
             .iter()
@@ -69,13 +50,13 @@ impl VertexPattern {
                 let mut s = [0usize; 9];
                 for ra in 0..3 {
                     for cb in 0..3 {
-                        s[3 * ra + cb] = find(f[ra] as usize, f[cb] as usize);
+                        s[3 * ra + cb] = p.position(f[ra] as usize, f[cb] as usize);
                     }
                 }
                 s
             })
             .collect();
-        VertexPattern { col_ptr, row_idx, diag, edge, face }
+        VertexPattern { col_ptr: p.col_ptr, row_idx: p.row_idx, diag: p.diag, edge, face }
     }
 
     /// Number of vertices.

@@ -16,6 +16,7 @@
 
 #![allow(clippy::needless_range_loop)] // index loops are intentional in the numeric code
 
+pub mod adjacency;
 pub mod cells;
 pub mod chain;
 pub mod complex;

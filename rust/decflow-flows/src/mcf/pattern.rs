@@ -7,6 +7,7 @@
 //! (a, b) are precomputed, so assembling L or M + tL after the first step only overwrites
 //! values in place (no triplets, no sorting).
 
+use decflow_dec::adjacency::AdjacencyPattern;
 use decflow_dec::TriangleMesh;
 use nalgebra_sparse::CscMatrix;
 
@@ -26,33 +27,7 @@ pub(crate) struct SystemPattern {
 
 impl SystemPattern {
     pub fn new(mesh: &TriangleMesh) -> Self {
-        let n = mesh.n_vertices();
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        col_ptr.push(0usize);
-        let mut row_idx = Vec::with_capacity(n + 2 * mesh.n_edges());
-        let mut diag = vec![0usize; n];
-        let mut col: Vec<usize> = Vec::new();
-        for v in 0..n {
-            col.clear();
-            col.push(v);
-            for &e in mesh.vertex_edges(v) {
-                let [a, b] = mesh.edges()[e as usize];
-                if a == b {
-                    continue;
-                }
-                col.push(if a as usize == v { b as usize } else { a as usize });
-            }
-            col.sort_unstable();
-            col.dedup();
-            let start = row_idx.len();
-            diag[v] = start + col.binary_search(&v).expect("diagonal is in the column");
-            row_idx.extend_from_slice(&col);
-            col_ptr.push(row_idx.len());
-        }
-        let find = |row: usize, c: usize| -> usize {
-            let s = col_ptr[c];
-            s + row_idx[s..col_ptr[c + 1]].binary_search(&row).expect("edge is in the pattern")
-        };
+        let p = AdjacencyPattern::new(mesh);
         let edge = mesh
             .edges()
             .iter()
@@ -61,11 +36,11 @@ impl SystemPattern {
                 if a == b {
                     [NO_SLOT, NO_SLOT]
                 } else {
-                    [find(b, a), find(a, b)]
+                    [p.position(b, a), p.position(a, b)]
                 }
             })
             .collect();
-        SystemPattern { col_ptr, row_idx, diag, edge }
+        SystemPattern { col_ptr: p.col_ptr, row_idx: p.row_idx, diag: p.diag, edge }
     }
 
     pub fn nnz(&self) -> usize {
