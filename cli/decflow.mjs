@@ -39,7 +39,9 @@ function usage(k) {
     ...Object.entries(COMMANDS).map(([n, [s]]) => `  ${n.padEnd(10)} ${s(k)}`),
     '',
     'options: --json (machine-readable output on stdout), --help, --version;',
-    '  --native before the command runs the native build (rust/decflow-cli: info, ops) instead of WASM',
+    '  --native before the command runs the native build (rust/decflow-cli, every command, the same',
+    '  options and JSON) instead of WASM; mcf, conformal, hodge and poisson switch to it by themselves',
+    '  when their factor would not fit in WASM\'s 4 GB and it is built; --wasm before the command: never',
     'Run `decflow <command> --help` for the options of a command.',
   ];
   return lines.join('\n');
@@ -47,7 +49,8 @@ function usage(k) {
 
 async function main(argv, out) {
   if (argv[0] === '--native') return (await import('./native.mjs')).runNative(argv.slice(1));
-  const [cmd, ...rest] = argv;
+  const wasmOnly = argv[0] === '--wasm';
+  const [cmd, ...rest] = wasmOnly ? argv.slice(1) : argv;
   const kernels = () => loadKernels().catch(() => undefined); // help works without the WASM build
   if (cmd === undefined || cmd === '--help' || cmd === '-h' || cmd === 'help') {
     out(usage(await kernels()) + '\n');
@@ -60,6 +63,10 @@ async function main(argv, out) {
   const entry = COMMANDS[cmd];
   if (!entry) throw new CliError(`unknown command '${cmd}'\n\n${usage(await kernels())}`, 2);
   const mod = await import(entry[1]);
+  if (!wasmOnly) {
+    const code = await (await import('./auto-native.mjs')).autoNative(cmd, rest, mod);
+    if (code !== undefined) return code;
+  }
   return mod.run(rest, { pkg, out });
 }
 

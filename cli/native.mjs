@@ -1,7 +1,7 @@
 // `decflow --native <command> …`: the native CLI (rust/decflow-cli, binary `decflow-native`) with
 // the same commands and JSON from the same kernels, without wasm32's 4 GB memory limit. Built with
 // cargo on first use (and re-checked by cargo on each use: a no-op when up to date), then run with
-// this process's stdio.
+// this process's stdio. The automatic choice (cli/auto-native.mjs) runs it only when it is built.
 import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -25,9 +25,21 @@ export function nativeBinary() {
   return join(targetDir(), 'release', 'decflow-native');
 }
 
-/** Runs `decflow-native argv…` with inherited stdio; its exit code. */
-export function runNative(argv) {
-  const r = spawnSync(nativeBinary(), argv, { stdio: 'inherit' });
+/** The path of decflow-native when it is built (no cargo build), else undefined. */
+export function builtBinary() {
+  if (!existsSync(join(RUST, 'decflow-cli'))) return undefined;
+  const bin = join(targetDir(), 'release', 'decflow-native');
+  return existsSync(bin) ? bin : undefined;
+}
+
+/** Runs `bin argv…` with inherited stdio; its exit code. */
+export function runBinary(bin, argv) {
+  const r = spawnSync(bin, argv, { stdio: 'inherit' });
   if (r.error) throw new CliError(`--native: cannot run decflow-native (${r.error.code ?? r.error.message})`);
   return r.status ?? 1;
+}
+
+/** Builds (when needed) and runs `decflow-native argv…` with inherited stdio; its exit code. */
+export function runNative(argv) {
+  return runBinary(nativeBinary(), argv);
 }

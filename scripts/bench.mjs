@@ -1,7 +1,9 @@
 // `npm run bench [-- --reps N --filter TEXT] [--references] [--io]`: every named case natively (cargo, release) and in
 // WASM under Node, repeated; prints a table of medians and the WASM/native ratio, plus machine info.
 // Then the bytes of the optimised static build (`npm run build`, scripts/bytes.mjs), per file and
-// per lab; left out when --filter names something else, or with --no-bytes.
+// per lab; left out when --filter names something else, or with --no-bytes. `--filter native-big`
+// runs the opt-in native-only rows (decflow-bench's NATIVE_ONLY: an MCF step on a torus past WASM's
+// 4 GB, with the process's peak resident memory; docs/huge-meshes.md#huge-native).
 import { spawn } from 'node:child_process';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
@@ -101,6 +103,10 @@ for (const n of native.filter((x) => x.phases_ms && Object.keys(x.phases_ms).len
   const w = wasm.find((x) => x.name === n.name);
   console.log(`\nphases of "${n.name}" (median ms): ` + Object.keys(n.phases_ms)
     .map((k) => `${k} ${n.phases_ms[k].toFixed(1)} / ${w?.phases_ms?.[k]?.toFixed(1) ?? '—'}`).join(', ') + '  (native / wasm)');
+}
+// Peak resident memory of the native-only rows (the whole process, set-up included).
+for (const n of native.filter((x) => x.peak_rss_mb !== undefined)) {
+  console.log(`\npeak resident memory of "${n.name}": ${n.peak_rss_mb} MB (native process, set-up included)`);
 }
 // `--references`: one MCF step of libigl + scipy (and CHOLMOD via scikit-sparse when installed) on
 // the same meshes, run now, in this process's machine, beside decflow's rows.

@@ -5,7 +5,7 @@
 // the resolution) or be refused with a message. Writes docs/huge-meshes.md.
 // `node scripts/huge-flow.mjs --case NAME` runs one case and prints one JSON line.
 import { spawnSync } from 'node:child_process';
-import { writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,6 +17,8 @@ import { ROOT, log } from './lib.mjs';
 const TORUS = [2048, 1024];
 // and the largest the OBJ reader accepts (4M vertices): 2896 × 1380 = 3,996,480 vertices
 const TORUS_4M = [2896, 1380];
+/** Where the measured part of docs/huge-meshes.md ends and the hand-written part begins. */
+const MEASURED_END = '<!-- end of the part written by scripts/huge-flow.mjs -->';
 const CASES = {
   'mcf-cotan-pcg': { label: 'implicit MCF, cotan, t = h² (auto: PCG)', mesh: 'torus', laplacian: 'cotan', t: 1, solver: 'auto' },
   'mcf-umbrella-pcg': { label: 'implicit MCF, umbrella, t = 1 (auto: PCG)', mesh: 'torus', laplacian: 'umbrella', t: 1, solver: 'auto' },
@@ -176,7 +178,10 @@ Machine: ${cpus()[0]?.model ?? 'unknown'} × ${cpus().length}, node ${process.ve
 |---|---|---|---|
 ${rows.map((r) => `| ${r.join(' | ')} |`).join('\n')}
 `;
-  writeFileSync(join(ROOT, 'docs', 'huge-meshes.md'), md);
+  // the sections after the table (the native build, the memory estimate) are written by hand: kept
+  const page = join(ROOT, 'docs', 'huge-meshes.md');
+  const old = existsSync(page) ? readFileSync(page, 'utf8') : '';
+  writeFileSync(page, `${md}\n${old.includes(MEASURED_END) ? old.slice(old.indexOf(MEASURED_END)) : `${MEASURED_END}\n`}`);
   log('wrote docs/huge-meshes.md');
 }
 

@@ -44,11 +44,11 @@ function constraintSet(k, flags) {
   return given[0] ?? pick(k, 'conformal_constraints', 'constraints', undefined);
 }
 
+/** The options (also read by cli/auto-native.mjs before the mesh is loaded). */
+export const ARGS = { values: ['step', 'steps', 'out', 'eigen', 'constraints'], switches: ['no-adaptive', 'adaptive', 'no-handle-constraints', 'no-projection'] };
+
 export async function run(argv, { out }) {
-  const { flags, positional } = parseArgs(argv, {
-    values: ['step', 'steps', 'out', 'eigen', 'constraints'],
-    switches: ['no-adaptive', 'adaptive', 'no-handle-constraints', 'no-projection'],
-  });
+  const { flags, positional } = parseArgs(argv, ARGS);
   const k = await loadKernels();
   if (flags.help) return out(help(k)), 0;
   const tau = Number(flags.step ?? meta(k, 'surface_flow', 'conformal', 'default_step'));

@@ -25,8 +25,11 @@ ${describe(k, 'inner_product')}
 `;
 }
 
+/** The options (also read by cli/auto-native.mjs before the mesh is loaded). */
+export const ARGS = { values: ['form', 'out', 'inner-product'] };
+
 export async function run(argv, { out }) {
-  const { flags, positional } = parseArgs(argv, { values: ['form', 'out', 'inner-product'] });
+  const { flags, positional } = parseArgs(argv, ARGS);
   const k = await loadKernels();
   if (flags.help) return out(help(k)), 0;
   const path = positional[0];

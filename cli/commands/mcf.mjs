@@ -26,11 +26,11 @@ ${describe(k, 'laplacian')}
 `;
 }
 
+/** The options (also read by cli/auto-native.mjs before the mesh is loaded). */
+export const ARGS = { values: ['laplacian', 'step', 'steps', 'normalize', 'solver', 'out'], switches: ['fixed-laplacian', 'fix-boundary', 'adaptive'] };
+
 export async function run(argv, { out }) {
-  const { flags, positional } = parseArgs(argv, {
-    values: ['laplacian', 'step', 'steps', 'normalize', 'solver', 'out'],
-    switches: ['fixed-laplacian', 'fix-boundary', 'adaptive'],
-  });
+  const { flags, positional } = parseArgs(argv, ARGS);
   const k = await loadKernels();
   if (flags.help) return out(help(k)), 0;
   const t = Number(flags.step);

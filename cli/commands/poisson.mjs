@@ -12,8 +12,11 @@ exercise (docs/dec.md#dec-poisson). JSON: phi (per vertex), rho_mean (per vertex
 (max |Δφ − (ρ − ρ̄)| / max |ρ − ρ̄|).
 `;
 
+/** The options (also read by cli/auto-native.mjs before the mesh is loaded). */
+export const ARGS = { values: ['rho'] };
+
 export async function run(argv, { out }) {
-  const { flags, positional } = parseArgs(argv, { values: ['rho'] });
+  const { flags, positional } = parseArgs(argv, ARGS);
   if (flags.help) return out(HELP), 0;
   const path = positional[0];
   if (!flags.rho) throw new CliError('missing --rho rho.json ({"rho": [one per vertex]})', 2);

@@ -118,6 +118,13 @@ pub static CASES: &[Case] = &[
     },
 ];
 
+/// The opt-in native-only cases ([`cases::native_big`]): run when `--filter` names them
+/// (`native-big`), never by default and never in WASM. Each reports its peak resident memory.
+pub static NATIVE_ONLY: &[Case] = &[Case {
+    name: "native-big mcf cotan step torus 8.4M V t=h² (auto: pcg)",
+    setup: || Box::new(cases::native_big::TorusStep::new(4096, 2048)),
+}];
+
 /// One implicit MCF step (cotan, volume normalisation) on the noisy benchmark sphere of `level`,
 /// after an untimed first step, so later steps reuse the symbolic factorisation.
 fn mcf(level: u32, t_over_h2: f64) -> Box<dyn Bench> {

@@ -1,5 +1,8 @@
 //! Native runner for decflow's benchmark cases: `decflow-bench [--reps N] [--filter S] [--json]`.
 //! Prints one JSON line per case (name, reps, median/min ms) for `npm run bench` to tabulate.
+//! The native-only cases ([`decflow_bench::NATIVE_ONLY`]) run only when `--filter` names them, once
+//! by default (`--reps` still applies), and add `peak_rss_mb`: the process's peak resident memory
+//! (VmHWM) after the case, set-up included.
 
 use std::time::Instant;
 
@@ -8,7 +11,14 @@ fn main() {
     let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).cloned();
     let reps: usize = value("--reps").and_then(|s| s.parse().ok()).unwrap_or(7).max(1);
     let filter = value("--filter").unwrap_or_default();
-    for case in decflow_bench::CASES.iter().filter(|c| c.name.contains(&filter)) {
+    let native_only = decflow_bench::NATIVE_ONLY.iter().filter(|c| !filter.is_empty() && c.name.contains(&filter));
+    for (case, big) in decflow_bench::CASES
+        .iter()
+        .filter(|c| c.name.contains(&filter))
+        .map(|c| (c, false))
+        .chain(native_only.map(|c| (c, true)))
+    {
+        let reps = if big { value("--reps").and_then(|s| s.parse().ok()).unwrap_or(1).max(1) } else { reps };
         let mut b = (case.setup)();
         let warm = b.run(); // warm-up iteration, not timed
         let mut phases: std::collections::BTreeMap<&'static str, Vec<f64>> = Default::default();
@@ -32,10 +42,21 @@ fn main() {
                 (k.to_string(), serde_json::json!(v[v.len() / 2]))
             })
             .collect();
-        let line = serde_json::json!({
+        let mut line = serde_json::json!({
             "name": case.name, "reps": reps, "median_ms": times[reps / 2], "min_ms": times[0], "checksum": warm,
             "phases_ms": phase_medians,
         });
+        if let (true, Some(mb)) = (big, peak_rss_mb()) {
+            line["peak_rss_mb"] = serde_json::json!(mb);
+        }
         println!("{line}");
     }
+}
+
+/// Peak resident memory of this process in MB (VmHWM of /proc/self/status), where Linux says it.
+fn peak_rss_mb() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let kb: f64 =
+        status.lines().find_map(|l| l.strip_prefix("VmHWM:"))?.trim().trim_end_matches("kB").trim().parse().ok()?;
+    Some((kb / 1024.0).round())
 }

@@ -38,14 +38,12 @@ fn benchmark_case_runs_and_reports_symbolic_reuse() {
     assert_eq!(MCF_CASES.len(), 6);
 }
 
-
 /// Ad-hoc native timing of one step per benchmark size (not a test of correctness):
 /// `cargo test --release -p decflow-bench --test cases -- --ignored --nocapture timing`
 /// (`DECFLOW_TIMING_LEVELS=5,6` to choose icosphere levels).
 #[test]
 #[ignore]
 fn timing_one_step_per_benchmark_size() {
-
     let levels: Vec<u32> = std::env::var("DECFLOW_TIMING_LEVELS")
         .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![5, 6, 7]);

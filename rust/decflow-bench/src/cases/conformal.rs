@@ -12,7 +12,9 @@
 //! 2930) and level 6 (40 962 V, the generated size closest to 35k).
 
 use crate::Bench;
-use decflow_kernels::conformal::{ConformalFlow, ConformalOptions, ConformalStepReport, EigenMethod, EigenOptions, Phase};
+use decflow_kernels::conformal::{
+    ConformalFlow, ConformalOptions, ConformalStepReport, EigenMethod, EigenOptions, Phase,
+};
 use decflow_kernels::dec::generate::examples;
 
 /// Steps between resets to the input.
@@ -61,11 +63,15 @@ impl ConformalStepBench {
 
     /// [`Self::run`] with the phase marks of [`ConformalFlow::step_with_marks`].
     pub fn run_with_marks(&mut self, mark: &mut dyn FnMut(Phase)) -> f64 {
-        self.cycle.run(&mut self.flow, |f| f.reset(), |f| {
-            let r = f.step_with_marks(BENCH_TAU, mark)?;
-            let s = r.willmore + f.positions().iter().take(16).map(|q| q[0]).sum::<f64>();
-            Ok::<_, decflow_kernels::conformal::ConformalError>((r, s))
-        })
+        self.cycle.run(
+            &mut self.flow,
+            |f| f.reset(),
+            |f| {
+                let r = f.step_with_marks(BENCH_TAU, mark)?;
+                let s = r.willmore + f.positions().iter().take(16).map(|q| q[0]).sum::<f64>();
+                Ok::<_, decflow_kernels::conformal::ConformalError>((r, s))
+            },
+        )
     }
 
     /// Report of the last successful run.

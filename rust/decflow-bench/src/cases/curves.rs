@@ -48,4 +48,3 @@ impl Bench for CurveStep {
         r.map(|r| r.energy).unwrap_or(f64::NAN)
     }
 }
-

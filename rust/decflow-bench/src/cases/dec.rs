@@ -74,7 +74,6 @@ impl Bench for DecCase {
     }
 }
 
-
 /// y = L x with the graph Laplacian of an icosphere (a sparse matrix with ~7 nonzeros a row).
 pub struct Spmv {
     l: CscMatrix<f64>,

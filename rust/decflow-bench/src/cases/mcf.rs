@@ -82,11 +82,15 @@ impl McfStepBench {
     /// [`Self::run`] with the phase marks of [`ImplicitMcf::step_with_marks`].
     pub fn run_with_marks(&mut self, mark: &mut dyn FnMut(Phase)) -> f64 {
         let t = self.t;
-        self.cycle.run(&mut self.flow, |f| f.reset(), |f| {
-            let r = f.step_with_marks(t, mark)?;
-            let s = r.volume + f.positions().iter().take(16).map(|q| q[0]).sum::<f64>();
-            Ok::<_, decflow_kernels::mcf::McfError>((r, s))
-        })
+        self.cycle.run(
+            &mut self.flow,
+            |f| f.reset(),
+            |f| {
+                let r = f.step_with_marks(t, mark)?;
+                let s = r.volume + f.positions().iter().take(16).map(|q| q[0]).sum::<f64>();
+                Ok::<_, decflow_kernels::mcf::McfError>((r, s))
+            },
+        )
     }
 
     /// Report of the last successful run.

@@ -5,6 +5,7 @@ pub mod curves;
 pub mod dec;
 pub mod dec_lab;
 pub mod mcf;
+pub mod native_big;
 
 /// The step of a case that goes back to its input every `every` steps (so the timed work stays
 /// representative): counts the steps, resets first when due, keeps the last successful report.

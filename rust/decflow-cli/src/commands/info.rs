@@ -1,6 +1,6 @@
 //! `info mesh.obj [--json]`: topology and diagnostics (the kernels' `MeshReport`, as `decflow info`).
 
-use crate::io::{load_mesh, CliError};
+use crate::io::{input, load_mesh, CliError};
 use decflow_kernels::dec::diagnostics::report::MeshReport;
 
 /// Topology and diagnostics of an OBJ mesh. JSON keys: vertices, edges, faces, euler_characteristic,
@@ -9,21 +9,22 @@ use decflow_kernels::dec::diagnostics::report::MeshReport;
 #[derive(clap::Args)]
 pub struct Args {
     /// the OBJ file
-    mesh: String,
+    mesh: Option<String>,
     /// machine-readable output on stdout
     #[arg(long)]
     json: bool,
 }
 
 pub fn run(a: Args) -> Result<String, CliError> {
-    let m = load_mesh(&a.mesh)?;
+    let path = input(&a.mesh, "OBJ mesh")?;
+    let m = load_mesh(path)?;
     let r = MeshReport::new(&m.mesh, &m.positions, m.source);
     if a.json {
-        return Ok(serde_json::to_string(&r).expect("reports serialise") + "\n");
+        return Ok(crate::js::to_json(&r) + "\n");
     }
     let genus = r.genus.map_or(String::new(), |g| format!(", genus {g}"));
     let mut lines = vec![
-        format!("{}: {} vertices, {} edges, {} faces", a.mesh, r.vertices, r.edges, r.faces),
+        format!("{path}: {} vertices, {} edges, {} faces", r.vertices, r.edges, r.faces),
         format!(
             "Euler characteristic {}, Betti numbers ({}, {}, {}){genus}",
             r.euler_characteristic, r.betti[0], r.betti[1], r.betti[2]

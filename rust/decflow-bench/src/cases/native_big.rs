@@ -1,0 +1,42 @@
+//! The native-only rows (`npm run bench -- --filter native-big`): one implicit MCF step on a torus
+//! too large for the WASM build's 4 GB, natively, as `decflow --native mcf` runs it (cotan, volume
+//! normalisation, t = h², where `auto` picks PCG; docs/huge-meshes.md#huge-native). Opt-in and
+//! never in the WASM table: the set-up alone takes tens of seconds and gigabytes.
+
+use crate::Bench;
+use decflow_kernels::dec::generate::surfaces;
+use decflow_kernels::mcf::{ImplicitMcf, LaplacianKind, McfOptions, Normalization};
+use decflow_kernels::solve::SolverChoice;
+
+/// One MCF step on the `nu` × `nv` torus of revolution (R = 1, r = 0.4).
+pub struct TorusStep {
+    flow: ImplicitMcf,
+    t: f64,
+}
+
+impl TorusStep {
+    /// Untimed set-up: the torus, cotan MCF, volume normalisation, automatic solver, t = h².
+    pub fn new(nu: usize, nv: usize) -> Self {
+        let (mesh, p) = surfaces::torus(1.0, 0.4, nu, nv).expect("a valid torus");
+        let options = McfOptions {
+            laplacian: LaplacianKind::Cotan,
+            normalization: Normalization::Volume,
+            solver: SolverChoice::Auto,
+            ..Default::default()
+        };
+        let flow = ImplicitMcf::new(mesh, p, options).expect("the torus is a valid mesh");
+        let t = flow.time_unit();
+        TorusStep { flow, t }
+    }
+}
+
+impl Bench for TorusStep {
+    /// One step from where the last one left off; the checksum is the volume plus Σ x of the first
+    /// vertices (NaN if the step failed).
+    fn run(&mut self) -> f64 {
+        match self.flow.step(self.t) {
+            Ok(r) => r.volume + self.flow.positions().iter().take(16).map(|q| q[0]).sum::<f64>(),
+            Err(_) => f64::NAN,
+        }
+    }
+}
