@@ -119,3 +119,13 @@ fn native_step_timings() {
         );
     }
 }
+
+#[test]
+fn native_only_cases_are_opt_in() {
+    // the runner adds NATIVE_ONLY only when --filter names them: every name says `native-big`, and
+    // no case of the shared table (which the WASM runner times too) does
+    for c in decflow_bench::NATIVE_ONLY {
+        assert!(c.name.starts_with("native-big "), "{}", c.name);
+    }
+    assert!(CASES.iter().all(|c| !c.name.contains("native-big")));
+}
