@@ -48,7 +48,10 @@ function usage(k) {
 }
 
 async function main(argv, out) {
-  if (argv[0] === '--native') return (await import('./native.mjs')).runNative(argv.slice(1));
+  // --native with --help shows the same help as WASM (written once, in cli/commands/)
+  const help = argv.includes('--help') || argv.includes('-h');
+  if (argv[0] === '--native' && !help) return (await import('./native.mjs')).runNative(argv.slice(1));
+  if (argv[0] === '--native') argv = argv.slice(1);
   const wasmOnly = argv[0] === '--wasm';
   const [cmd, ...rest] = wasmOnly ? argv.slice(1) : argv;
   const kernels = () => loadKernels().catch(() => undefined); // help works without the WASM build

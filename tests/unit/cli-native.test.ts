@@ -218,7 +218,8 @@ describe('decflow --native', () => {
       ['conformal', files.sphere, '--no-projection', '--constraints', 'conformal-no-handles'], ['hodge', files.torus],
       ['hodge', files.holed, '--form', files.form], ['poisson', files.torus], ['cycles'], ['complex', join(dir, 'missing.json')],
       ['curve', files.curve, '--step', '0.1', '--steps', '3'], ['curve', files.curve, '--flow', 'positions', '--step', '0', '--steps', '3'],
-      ['curve', files.curve, '--flow', 'positions', '--step', '0.1']]) {
+      ['curve', files.curve, '--flow', 'positions', '--step', '0.1'], ['mcf', files.sphere, '--step', '1', '--bogus'],
+      ['hodge', files.torus, '--form=x', '--no-such=1'], ['mcf', '--help'], ['cycles', '--help']]) {
       same(...args);
     }
   });

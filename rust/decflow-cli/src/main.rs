@@ -49,8 +49,25 @@ enum Command {
     Poisson(commands::poisson::Args),
 }
 
+/// Parses the arguments; an unknown option is refused as the JS CLI refuses it (`unknown option
+/// --x`, exit code 1), other usage errors with clap's message (exit code 2).
+fn parse() -> Cli {
+    Cli::try_parse().unwrap_or_else(|e| {
+        use clap::error::{ContextKind, ContextValue, ErrorKind};
+        if e.kind() == ErrorKind::UnknownArgument {
+            if let Some(ContextValue::String(arg)) = e.get(ContextKind::InvalidArg) {
+                if let Some(name) = arg.strip_prefix("--") {
+                    eprintln!("decflow: unknown option --{}", name.split('=').next().unwrap_or(name));
+                    std::process::exit(1);
+                }
+            }
+        }
+        e.exit()
+    })
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = parse();
     let result = match cli.command {
         Command::Version(a) => commands::version::run(a),
         Command::Curve(a) => commands::curve::run(a),
