@@ -85,6 +85,7 @@ export async function autoNative(cmd, argv, mod, { stderr = (s) => process.stder
       return undefined;
     }
   }
+  if (!factors(est)) return undefined; // PCG: the mesh itself fits (the OBJ reader's limits)
   const need = wasmBytes(est);
   const bin = builtBinary();
   const choice = choose({ bytes: need, nativeBuilt: bin !== undefined, limit });

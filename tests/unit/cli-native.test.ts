@@ -235,9 +235,17 @@ describe('decflow --native', () => {
     const forced = decflowEnv(env, '--wasm', ...args);
     expect(forced.stderr).toBe('');
     expect(forced.stdout).toBe(w.stdout);
-    // MCF with PCG factors nothing: no switch
+    // MCF with PCG factors nothing: no switch; under auto it factors from t = 30 time units on
     const cg = decflowEnv(env, 'mcf', files.torus, '--step', '0.001', '--solver', 'cg');
     expect(cg.code, cg.stderr).toBe(0);
     expect(cg.stderr).toBe('');
+    const small = decflowEnv(env, 'mcf', files.torus, '--step', '1e-6', '--json');
+    expect([small.code, small.stderr]).toEqual([0, '']);
+    const h2 = JSON.parse(small.stdout).h2;
+    for (const [step, laplacian, native] of [[25 * h2, 'cotan', false], [35 * h2, 'cotan', true], [25, 'umbrella', false], [35, 'umbrella', true]] as const) {
+      const r = decflowEnv(env, 'mcf', files.torus, '--laplacian', laplacian, '--step', String(step));
+      expect(r.code, r.stderr).toBe(0);
+      expect(r.stderr.includes('running the native build'), `${laplacian} t = ${step}: ${r.stderr}`).toBe(native);
+    }
   });
 });

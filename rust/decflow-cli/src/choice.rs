@@ -17,6 +17,12 @@ impl<C> Names<C> {
     }
 }
 
+impl<C> Default for Names<C> {
+    fn default() -> Self {
+        Names::new()
+    }
+}
+
 impl<C> Clone for Names<C> {
     fn clone(&self) -> Self {
         Names(PhantomData)
