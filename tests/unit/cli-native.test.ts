@@ -133,7 +133,7 @@ describe('decflow --native', () => {
     });
   }
 
-  it('version, complex and cycles: the same bytes', () => {
+  it('version, and complex and cycles of JSON complexes: the same bytes', () => {
     same('version', '--json');
     same('version');
     for (const cx of [files.tet, files.loops]) {
@@ -144,6 +144,9 @@ describe('decflow --native', () => {
     }
     same('complex', files.tet, '--dual', 'circumcentric', '--json');
     same('complex', files.tet, '--dual', 'barycentric');
+  });
+
+  it('cycles of OBJ meshes: the same bytes', () => {
     for (const m of [files.torus, files.holed, files.sphere]) {
       same('cycles', m, '--json');
       same('cycles', m);
@@ -213,10 +216,19 @@ describe('decflow --native', () => {
     expect(nd.stderr).toBe(wd.stderr);
     const [wm, nm] = both('info', join(dir, 'missing.obj'));
     expect(nm.stderr).toBe(wm.stderr);
+  });
+
+  it('usage errors and refusals: the same messages and exit codes', () => {
     for (const args of [['mcf', files.sphere, '--laplacian', 'nope', '--step', '1'], ['mcf', files.sphere, '--step', '-1'],
       ['mcf', files.sphere, '--step', '1', '--steps', '1.5'], ['mcf'], ['conformal', files.holed, '--steps', '1'],
       ['conformal', files.sphere, '--no-projection', '--constraints', 'conformal-no-handles'], ['hodge', files.torus],
-      ['hodge', files.holed, '--form', files.form], ['poisson', files.torus], ['cycles'], ['complex', join(dir, 'missing.json')],
+      ['hodge', files.holed, '--form', files.form], ['poisson', files.torus]]) {
+      same(...args);
+    }
+  });
+
+  it('more usage errors, unknown options and --help: the same as WASM', () => {
+    for (const args of [['cycles'], ['complex', join(dir, 'missing.json')],
       ['curve', files.curve, '--step', '0.1', '--steps', '3'], ['curve', files.curve, '--flow', 'positions', '--step', '0', '--steps', '3'],
       ['curve', files.curve, '--flow', 'positions', '--step', '0.1'], ['mcf', files.sphere, '--step', '1', '--bogus'],
       ['hodge', files.torus, '--form=x', '--no-such=1'], ['mcf', '--help'], ['cycles', '--help']]) {

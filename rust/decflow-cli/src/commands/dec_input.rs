@@ -10,10 +10,10 @@ use decflow_kernels::hodge::lab_input;
 use decflow_kernels::hodge::reports::{CyclesReport, HodgeResult, MeshTools, PoissonJson};
 use decflow_kernels::hodge::InnerProduct;
 
-/// An OBJ surface or a JSON complex.
+/// An OBJ surface or a JSON complex (boxed: each is a large struct).
 pub enum DecInput {
-    Surface(MeshTools),
-    Complex(DecLab),
+    Surface(Box<MeshTools>),
+    Complex(Box<DecLab>),
 }
 
 /// True when the path names an OBJ file (`.obj`, any case).
@@ -36,13 +36,13 @@ pub fn load_complex(path: &str) -> Result<DecLab, CliError> {
 pub fn load_dec_input(path: Option<&str>) -> Result<(&str, DecInput), CliError> {
     let path = path.ok_or_else(|| CliError::usage("missing input: give an OBJ mesh or a JSON complex"))?;
     if !is_obj(path) {
-        return Ok((path, DecInput::Complex(load_complex(path)?)));
+        return Ok((path, DecInput::Complex(Box::new(load_complex(path)?))));
     }
     let bytes = read_input(path)?;
     let bad = |e: String| CliError::new(format!("{path}: {e}"));
     let data = obj::read_obj(&bytes).map_err(|e| bad(e.to_string()))?;
     let (mesh, p) = data.to_mesh().map_err(|e| bad(e.to_string()))?;
-    Ok((path, DecInput::Surface(MeshTools::new(mesh, p).map_err(at(path))?)))
+    Ok((path, DecInput::Surface(Box::new(MeshTools::new(mesh, p).map_err(at(path))?))))
 }
 
 impl DecInput {
