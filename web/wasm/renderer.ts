@@ -21,8 +21,9 @@ export interface MeshViewer {
   readonly adapter: string;
   /** 'uv' (the mesh's own) or 'solid' (a 3D checker of reference positions). */
   readonly textureCoordinates: string;
-  /** xyz per vertex, triangles, rgb per vertex or empty, (u, v) per vertex or empty. */
-  setMesh(positions: Float32Array, indices: Uint32Array, colors: Float32Array, uvs: Float32Array): void;
+  /** xyz per vertex, triangles, rgb per vertex or empty, (u, v) per vertex or empty, and where a
+   *  texture seam split vertices into copies, the mesh vertex of each (copies share a normal). */
+  setMesh(positions: Float32Array, indices: Uint32Array, colors: Float32Array, uvs: Float32Array, weld?: Uint32Array): void;
   /** New positions (same vertex count), and colours unless empty; texture coordinates kept. */
   update(positions: Float32Array, colors: Float32Array): void;
   setUvs(uvs: Float32Array): void;

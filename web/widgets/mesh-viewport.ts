@@ -1,6 +1,9 @@
 // A canvas with a wgpu MeshViewer behind it: sizes the drawing buffer to the element (device
 // pixels), redraws on demand (one frame per animation frame at most), wires the orbit controls.
+// A mesh with texture seams is drawn with render vertices (./seams): what comes per mesh vertex
+// (positions, colours) is gathered through the split's vertex map, into buffers kept between frames.
 import { attachOrbitControls } from './orbit-controls';
+import { gather, type SeamSplit } from './seams';
 import type { MeshViewer, Renderer, ShadingMode } from '../wasm/renderer';
 
 /** Texture coordinates of a mesh for the checker and grid patterns. */
@@ -9,6 +12,9 @@ export interface MeshTexture {
   uvs?: Float32Array;
   /** Without uvs: xyz per vertex the solid checker is attached to (a flow's input; default the positions). */
   reference?: Float32Array;
+  /** (u, v) with seams (docs/conventions.md#conv-texture-seams): the mesh is drawn with the split's
+   *  render vertices and uvs (`uvs` and `reference` unused); positions and colours stay per mesh vertex. */
+  split?: SeamSplit;
 }
 
 export interface MeshViewport {
@@ -16,6 +22,9 @@ export interface MeshViewport {
   canvas: HTMLCanvasElement;
   /** Upload a mesh: xyz per vertex, triangles, rgb per vertex (default the base colour). */
   setMesh(positions: Float32Array, indices: Uint32Array, colors?: Float32Array, fit?: boolean, texture?: MeshTexture): void;
+  /** New positions (xyz per mesh vertex, any numeric array) and colours (rgb per mesh vertex; empty
+   *  or absent: keep them) of the current mesh, through its seam split when it has one. */
+  update(positions: ArrayLike<number>, colors?: Float32Array): void;
   /** Colour by `mode`; `checkerScale` = checker cells per unit of (u, v) (per bounding-box diagonal for the solid checker). */
   setShading(mode: ShadingMode, checkerScale?: number): void;
   redraw(): void;
@@ -70,16 +79,35 @@ export async function createMeshViewport(renderer: Renderer, container: HTMLElem
       vp.onCamera?.();
     },
   });
+  const none = new Float32Array(0);
+  // the current mesh's seam split and the gathered arrays, reused frame after frame
+  let split: SeamSplit | undefined;
+  let pos32: Float32Array | undefined;
+  let col32: Float32Array | undefined;
   const vp: MeshViewport = {
     viewer,
     canvas,
     setMesh(positions, indices, colors, fit = true, texture) {
-      const none = new Float32Array(0);
-      viewer.setMesh(positions, indices, colors ?? none, texture?.uvs ?? none);
-      if (!texture?.uvs && texture?.reference) viewer.setSolidReference(texture.reference);
+      split = texture?.split;
+      if (split) {
+        pos32 = gather(positions, split.vertexOf, 3, pos32);
+        col32 = colors?.length ? gather(colors, split.vertexOf, 3, col32) : undefined;
+        viewer.setMesh(pos32, split.faces, col32 ?? none, split.uvs, split.vertexOf);
+      } else {
+        viewer.setMesh(positions, indices, colors ?? none, texture?.uvs ?? none);
+        if (!texture?.uvs && texture?.reference) viewer.setSolidReference(texture.reference);
+      }
       canvas.dataset.texture = viewer.textureCoordinates;
+      canvas.dataset.renderVertices = String(split ? split.vertexOf.length : positions.length / 3);
       if (fit) viewer.fit(positions);
       redraw();
+    },
+    update(positions, colors) {
+      if (split) {
+        pos32 = gather(positions, split.vertexOf, 3, pos32);
+        col32 = colors?.length ? gather(colors, split.vertexOf, 3, col32) : undefined;
+        viewer.update(pos32, col32 ?? none);
+      } else viewer.update(positions instanceof Float32Array ? positions : Float32Array.from(positions), colors ?? none);
     },
     setShading(mode, checkerScale) {
       viewer.setShading(mode);

@@ -45,10 +45,19 @@ impl MeshViewer {
 
     /// Upload a mesh: `positions` xyz triples, `indices` triangles, `colors` rgb per vertex or
     /// empty (the base colour), `uvs` (u, v) per vertex or empty, in which case the texture
-    /// patterns are a solid checker of these positions.
+    /// patterns are a solid checker of these positions; `weld` (optional) the mesh vertex of each
+    /// vertex, where a texture seam split mesh vertices into copies with their own uv
+    /// (docs/conventions.md#conv-texture-seams): the copies share one normal and one wireframe edge.
     #[wasm_bindgen(js_name = setMesh)]
-    pub fn set_mesh(&mut self, positions: &[f32], indices: &[u32], colors: &[f32], uvs: &[f32]) -> Result<(), JsError> {
-        self.inner.set_mesh(positions, indices, colors, uvs).map_err(js_err)
+    pub fn set_mesh(
+        &mut self,
+        positions: &[f32],
+        indices: &[u32],
+        colors: &[f32],
+        uvs: &[f32],
+        weld: Option<Vec<u32>>,
+    ) -> Result<(), JsError> {
+        self.inner.set_mesh(positions, indices, colors, uvs, weld.as_deref().unwrap_or(&[])).map_err(js_err)
     }
 
     /// Update positions (and colours, if non-empty) of the current mesh; same vertex count. The

@@ -2,7 +2,7 @@
 //! geometry (position + normal, every flow step), colours (when a colour map changes) and texture
 //! coordinates (once per mesh: the pattern stays attached to the input as the positions move).
 
-use crate::geometry::{edge_list, vertex_normals};
+use crate::geometry::{edge_list, vertex_normals, Weld};
 use crate::shading::{solid_coords, uv_coords, TexCoords};
 use wgpu::util::DeviceExt;
 
@@ -40,12 +40,14 @@ pub struct MeshBuffers {
     pub tex: TexCoords,
     /// Kept for the normals of later position updates.
     triangles: Vec<u32>,
+    /// Render vertices that copy one mesh vertex (a texture seam), for the normals.
+    weld: Option<Weld>,
     pub n_vertices: usize,
 }
 
-/// Interleaved position + normal per vertex.
-fn geometry(positions: &[f32], triangles: &[u32]) -> Vec<f32> {
-    let normals = vertex_normals(positions, triangles);
+/// Interleaved position + normal per vertex (normals summed over the copies of a welded vertex).
+fn geometry(positions: &[f32], triangles: &[u32], weld: Option<&Weld>) -> Vec<f32> {
+    let normals = weld.map_or_else(|| vertex_normals(positions, triangles), |w| w.normals(positions, triangles));
     positions.chunks_exact(3).zip(normals.chunks_exact(3)).flat_map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]]).collect()
 }
 
@@ -69,8 +71,9 @@ pub fn check_len(data: &[f32], per: usize, n: usize, what: &str, optional: bool)
 
 impl MeshBuffers {
     /// New buffers for a mesh. `colors` rgb per vertex or empty; `uvs` (u, v) per vertex or empty,
-    /// in which case the texture coordinates are the solid coordinates of `positions`.
-    pub fn new(device: &wgpu::Device, positions: &[f32], indices: &[u32], colors: &[f32], uvs: &[f32]) -> Result<Self, String> {
+    /// in which case the texture coordinates are the solid coordinates of `positions`; `weld` the
+    /// mesh vertex of each vertex where a texture seam split vertices into copies, or empty.
+    pub fn new(device: &wgpu::Device, positions: &[f32], indices: &[u32], colors: &[f32], uvs: &[f32], weld: &[u32]) -> Result<Self, String> {
         if positions.len() % 3 != 0 || indices.len() % 3 != 0 {
             return Err("positions and indices must come in triples".into());
         }
@@ -82,13 +85,14 @@ impl MeshBuffers {
         check_len(uvs, 2, n, "uvs", true)?;
         let (tex, coords) =
             if uvs.is_empty() { (TexCoords::Solid, solid_coords(positions)) } else { (TexCoords::Uv, uv_coords(uvs)) };
-        let edges = edge_list(indices);
+        let weld = Weld::new(weld, n)?;
+        let edges = weld.as_ref().map_or_else(|| edge_list(indices), |w| w.edges(indices));
         let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
         let vertex = wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST;
         Ok(MeshBuffers {
-            geometry: buffer("geometry", bytemuck::cast_slice(&geometry(positions, indices)), vertex),
+            geometry: buffer("geometry", bytemuck::cast_slice(&geometry(positions, indices, weld.as_ref())), vertex),
             colors: buffer("colors", bytemuck::cast_slice(&color_data(colors, n)), vertex),
             texcoords: buffer("texcoords", bytemuck::cast_slice(&coords), vertex),
             indices: buffer("indices", bytemuck::cast_slice(indices), wgpu::BufferUsages::INDEX),
@@ -97,6 +101,7 @@ impl MeshBuffers {
             edge_count: edges.len() as u32,
             tex,
             triangles: indices.to_vec(),
+            weld,
             n_vertices: n,
         })
     }
@@ -104,7 +109,7 @@ impl MeshBuffers {
     /// New positions (same vertex count): rewrites the geometry stream only.
     pub fn set_positions(&self, queue: &wgpu::Queue, positions: &[f32]) -> Result<(), String> {
         check_len(positions, 3, self.n_vertices, "positions", false)?;
-        queue.write_buffer(&self.geometry, 0, bytemuck::cast_slice(&geometry(positions, &self.triangles)));
+        queue.write_buffer(&self.geometry, 0, bytemuck::cast_slice(&geometry(positions, &self.triangles, self.weld.as_ref())));
         Ok(())
     }
 

@@ -8,6 +8,7 @@ import { SURFACE_EXAMPLE, type SurfaceExampleName } from '../../generated/choice
 import { guard, type Kernels, type Mesh } from '../../wasm/kernels';
 import DEFAULTS from './example-defaults.json';
 import type { ParamValues } from './flows';
+import { exampleChart, type ChartUv } from './texture';
 import type { ExampleDefaults } from './url';
 
 export const EXAMPLES: Record<string, { label: string; name: SurfaceExampleName }> = Object.fromEntries(
@@ -25,14 +26,16 @@ export function exampleTitle(id: string, vertices: number): string {
   return `${c?.label ?? id} (${vertices} V)`;
 }
 
-export function loadExample(k: Kernels, id: string, resolution?: number): Mesh {
+/** Example `id` as the kernels' Mesh, with its texture coordinates where its shape has a chart. */
+export function loadExample(k: Kernels, id: string, resolution?: number): { mesh: Mesh; chart?: ChartUv } {
   const ex = EXAMPLES[id];
   if (!ex) throw new Error(`unknown example '${id}'`);
   return guard(`example ${ex.label}`, () => {
     const data = k.exampleSurface(ex.name, resolution);
     const mesh = k.Mesh.fromArrays(data.positions, data.faces);
+    const [uvs, chart] = [data.uvs, exampleChart(ex.name)];
     data.free();
-    return mesh;
+    return { mesh, chart: uvs && chart ? { uvs, chart } : undefined };
   });
 }
 

@@ -212,21 +212,21 @@ export class FlowPanel {
     if (!this.viewport) return;
     if (isTexture(kind)) {
       // the texture coordinates (or the solid checker's reference) stay on the GPU: positions only
-      this.viewport.viewer.update(new Float32Array(positions), new Float32Array(0));
+      this.viewport.update(positions);
       if (this.viewport.canvas.dataset.shading !== kind) this.viewport.setShading(kind);
       this.viewport.redraw();
       return;
     }
     if (this.viewport.canvas.dataset.shading && this.viewport.canvas.dataset.shading !== 'colors') this.viewport.setShading('colors');
     const colors = field ? colorize(field, kind === 'mean-curvature' ? 'diverging' : 'sequential') : new Float32Array(0);
-    const p32 = new Float32Array(positions);
     const c = colors.length ? colors : baseColors(positions.length / 3);
     try {
-      this.viewport.viewer.update(p32, c);
+      // per mesh vertex; the viewport gathers them to its render vertices (texture seams)
+      this.viewport.update(positions, c);
     } catch {
       // the view held more vertices (a highlight's markers): set the mesh again, camera kept
       const faces = this.flow.current?.faces ?? this.flow.input?.faces;
-      if (faces) this.viewport.setMesh(p32, faces, c, false);
+      if (faces) this.viewport.setMesh(new Float32Array(positions), faces, c, false);
     }
     this.viewport.redraw();
   }

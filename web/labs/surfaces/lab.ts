@@ -13,6 +13,8 @@ import { FLOWS, FLOW_NAMES, type ParamValue } from './flows';
 import { renderInfoPanel } from './info-panel';
 import { LARGE_BYTES, LARGE_VERTICES, Progress } from './progress';
 import { Runner } from './runner';
+import { meshTexture, type ChartUv } from './texture';
+import type { SeamSplit } from '../../widgets/seams';
 import { DEFAULT_MESH, DEFAULT_PANELS, fileMesh, isFileMesh, type PanelSpec, type SurfaceSettings } from './settings';
 import { createSurfaceStore, type LoadedMesh, type SurfaceStore } from './state';
 import { readParams, writeParams } from './url';
@@ -223,10 +225,19 @@ class SurfacesLabView {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
-  /** Every panel starts again on `mesh` (the kernels' Mesh, freed here). */
-  private async setMesh(title: string, mesh: Mesh, patch: Partial<SurfaceSettings>): Promise<void> {
+  /** Every panel starts again on `mesh` (the kernels' Mesh, freed here), textured by its OBJ
+   *  texture coordinates or an example's `chart` (./texture). */
+  private async setMesh(title: string, mesh: Mesh, patch: Partial<SurfaceSettings>, chart?: ChartUv): Promise<void> {
     const info = JSON.parse(mesh.infoJson()) as MeshInfo;
-    const loaded: LoadedMesh = { title, positions: mesh.positions, faces: mesh.faces, info };
+    const [positions, faces] = [mesh.positions, mesh.faces];
+    let texture: SeamSplit | undefined;
+    try {
+      texture = guard('texture coordinates', () => meshTexture(positions, faces, mesh, chart));
+    } catch (e) {
+      // the mesh stays usable: its texture patterns fall back to the solid checker
+      this.note(`${title}: texture coordinates not used (${errorText(e)}); the texture patterns are a solid checker`, true);
+    }
+    const loaded: LoadedMesh = { title, positions, faces, info, texture };
     mesh.free();
     this.store.set({ playing: false, mesh: loaded, highlight: null, settings: { ...this.settings(), ...patch } });
     this.root.dataset.mesh = title;
@@ -268,8 +279,8 @@ class SurfacesLabView {
       const patch = { mesh: id, res: r, params: defaults ? { ...this.settings().params, ...ex.params } : this.settings().params };
       this.note('');
       void this.loading(exampleVertices(id, r) >= LARGE_VERTICES, `Building the ${EXAMPLES[id]?.label ?? id} and setting up the flows…`, () => {
-        const mesh = loadExample(this.kernels, id, r);
-        return this.setMesh(exampleTitle(id, mesh.positions.length / 3), mesh, patch);
+        const { mesh, chart } = loadExample(this.kernels, id, r);
+        return this.setMesh(exampleTitle(id, mesh.vertexCount), mesh, patch, chart);
       }).catch((e) => this.note(errorText(e), true));
     } catch (e) {
       this.note(errorText(e), true);

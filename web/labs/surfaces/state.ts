@@ -3,17 +3,20 @@
 // runner and URL read it and react to its changes (./lab wires them).
 import { createStore, type Store } from '../../app/store';
 import type { MeshInfo, MeshProblem } from '../../wasm/mesh-info';
+import type { SeamSplit } from '../../widgets/seams';
 import type { SurfaceSettings } from './settings';
 
 /** The mesh every panel starts from (float64 positions, triangles). */
 export interface PanelMesh {
   positions: Float64Array;
   faces: Uint32Array;
-  /** Texture coordinates (u, v) per vertex, when the mesh has them. */
-  uvs?: Float32Array;
 }
 
 export interface LoadedMesh extends PanelMesh {
+  /** The mesh's own texture coordinates as drawn, split at their seams (./texture, from an OBJ's
+   *  `vt` or an example's chart); undefined: the texture patterns are a solid checker of the input.
+   *  They belong to the input mesh and never change under a flow. */
+  texture?: SeamSplit;
   /** Shown in the info panel: the example's label or the file's name. */
   title: string;
   info: MeshInfo;

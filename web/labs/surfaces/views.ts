@@ -7,7 +7,7 @@ import { problemVertices, type MeshProblem } from '../../wasm/mesh-info';
 import type { GpuReport } from '../../app/lab';
 import { createMeshViewport } from '../../widgets/mesh-viewport';
 import type { FlowPanel } from './flow-panel';
-import type { PanelMesh } from './state';
+import type { LoadedMesh, PanelMesh } from './state';
 import { isTexture, type Coloring } from './settings';
 
 const BASE = [0.8, 0.62, 0.38];
@@ -156,12 +156,13 @@ export class Views {
   }
 
   /** Draw `mesh` (the panel's current state, or the input) in `p`; `fit` frames it. */
-  show(p: FlowPanel, mesh: PanelMesh, highlight: MeshProblem | null, wireframe: boolean, fit: boolean, coloring: Coloring = 'none'): void {
+  show(p: FlowPanel, mesh: PanelMesh & Pick<LoadedMesh, 'texture'>, highlight: MeshProblem | null, wireframe: boolean, fit: boolean, coloring: Coloring = 'none'): void {
     if (!p.viewport) return;
     const m = p.flow.current ?? mesh;
     const d = highlighted(m, highlight);
-    // the texture belongs to the input mesh: its own (u, v), else a solid checker of its positions
-    const texture = d.positions.length === mesh.positions.length ? { uvs: mesh.uvs, reference: new Float32Array(mesh.positions) } : undefined;
+    // the texture belongs to the input mesh: its own (u, v) split at the seams, else a solid
+    // checker of its positions; highlight colours are gathered through the split like the positions
+    const texture = d.positions.length === mesh.positions.length ? { split: mesh.texture, reference: new Float32Array(mesh.positions) } : undefined;
     p.viewport.setMesh(d.positions, d.faces, d.colors, fit, texture);
     p.viewport.setShading(isTexture(coloring) && !highlight && texture ? coloring : 'colors');
     if (fit && p === this.panels().find((q) => q.viewport)) this.framed = boundingSphere(m.positions);

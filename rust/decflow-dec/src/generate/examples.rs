@@ -194,6 +194,18 @@ impl Shape {
         }
     }
 
+    /// How the coordinates of [`Self::texture_coordinates`] wrap, for a renderer's seams
+    /// (docs/conventions.md#conv-texture-seams): `"torus"` (u and v periodic with period 1),
+    /// `"sphere"` (u periodic, v from pole to pole, u undefined at v = 0 and 1), `None` for a
+    /// shape without texture coordinates.
+    pub fn uv_chart(self) -> Option<&'static str> {
+        match self {
+            Shape::NoisySphere | Shape::BumpyBlob => Some("sphere"),
+            Shape::NoisyTorus | Shape::BumpyTorus | Shape::SmoothTorus => Some("torus"),
+            Shape::BumpyGenus2 => None,
+        }
+    }
+
     /// Vertex count at `resolution` (clamped), without generating the mesh.
     pub fn vertex_count(self, resolution: u32) -> usize {
         let res = resolution.min(7);
@@ -239,6 +251,7 @@ impl ChoiceMetadata for ExampleSpec {
         m.insert("default_resolution".into(), Value::from(self.default_resolution));
         m.insert("vertices".into(), Value::from(v));
         m.insert("size".into(), Value::from(size_label(v)));
+        m.insert("uv_chart".into(), self.shape.uv_chart().map_or(Value::Null, Value::from));
         m
     }
 }
@@ -306,6 +319,7 @@ mod tests {
         for &ex in SurfaceExample::all() {
             let (m, p, uv) = ex.generate_with_uv(Some(2));
             assert_eq!(m.n_vertices(), ex.spec().shape.vertex_count(2), "{}", ex.name());
+            assert_eq!(uv.is_some(), ex.spec().shape.uv_chart().is_some(), "{}: uv_chart", ex.name());
             let Some(uv) = uv else {
                 assert_eq!(ex.spec().shape, Shape::BumpyGenus2);
                 continue;
