@@ -5,6 +5,9 @@ import type { MeshViewport } from '../widgets/mesh-viewport';
 
 export type { MeshViewer, Renderer, ShadingMode } from '../wasm/renderer';
 export type { MeshTexture, MeshViewport } from '../widgets/mesh-viewport';
+// texture seams (docs/conventions.md#conv-texture-seams): small and pure, so not loaded lazily
+export { gather, splitChart, splitCorners } from '../widgets/seams';
+export type { SeamSplit, UvChart } from '../widgets/seams';
 
 /** Choose the backend (`auto`, `webgpu`, `webgl2`; default from `?backend=` on the page URL) and load its renderer. */
 export async function loadRenderer(preference?: string): Promise<Renderer> {
