@@ -54,6 +54,7 @@ pub fn edge_list(indices: &[u32]) -> Vec<u32> {
 /// with their own texture coordinates (docs/conventions.md#conv-texture-seams). Normals are summed
 /// over the faces of every copy and each edge is drawn once, so a seam leaves no crease in the
 /// lighting and no doubled line in the wireframe.
+#[derive(Debug)]
 pub struct Weld {
     /// Per render vertex, its group (the mesh vertex, renumbered 0..groups).
     group: Vec<u32>,
@@ -92,7 +93,8 @@ impl Weld {
         for (g, &i) in self.first.iter().enumerate() {
             p[3 * g..3 * g + 3].copy_from_slice(&positions[3 * i as usize..3 * i as usize + 3]);
         }
-        let welded: Vec<u32> = indices.iter().map(|&i| self.group.get(i as usize).copied().unwrap_or(u32::MAX)).collect();
+        let welded: Vec<u32> =
+            indices.iter().map(|&i| self.group.get(i as usize).copied().unwrap_or(u32::MAX)).collect();
         let n = vertex_normals(&p, &welded);
         self.group.iter().flat_map(|&g| n[3 * g as usize..3 * g as usize + 3].to_vec()).collect()
     }

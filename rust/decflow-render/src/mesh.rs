@@ -48,7 +48,11 @@ pub struct MeshBuffers {
 /// Interleaved position + normal per vertex (normals summed over the copies of a welded vertex).
 fn geometry(positions: &[f32], triangles: &[u32], weld: Option<&Weld>) -> Vec<f32> {
     let normals = weld.map_or_else(|| vertex_normals(positions, triangles), |w| w.normals(positions, triangles));
-    positions.chunks_exact(3).zip(normals.chunks_exact(3)).flat_map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]]).collect()
+    positions
+        .chunks_exact(3)
+        .zip(normals.chunks_exact(3))
+        .flat_map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]])
+        .collect()
 }
 
 /// The given colours, or the base colour for every vertex when `colors` is empty.
@@ -73,7 +77,14 @@ impl MeshBuffers {
     /// New buffers for a mesh. `colors` rgb per vertex or empty; `uvs` (u, v) per vertex or empty,
     /// in which case the texture coordinates are the solid coordinates of `positions`; `weld` the
     /// mesh vertex of each vertex where a texture seam split vertices into copies, or empty.
-    pub fn new(device: &wgpu::Device, positions: &[f32], indices: &[u32], colors: &[f32], uvs: &[f32], weld: &[u32]) -> Result<Self, String> {
+    pub fn new(
+        device: &wgpu::Device,
+        positions: &[f32],
+        indices: &[u32],
+        colors: &[f32],
+        uvs: &[f32],
+        weld: &[u32],
+    ) -> Result<Self, String> {
         if positions.len() % 3 != 0 || indices.len() % 3 != 0 {
             return Err("positions and indices must come in triples".into());
         }
@@ -109,7 +120,11 @@ impl MeshBuffers {
     /// New positions (same vertex count): rewrites the geometry stream only.
     pub fn set_positions(&self, queue: &wgpu::Queue, positions: &[f32]) -> Result<(), String> {
         check_len(positions, 3, self.n_vertices, "positions", false)?;
-        queue.write_buffer(&self.geometry, 0, bytemuck::cast_slice(&geometry(positions, &self.triangles, self.weld.as_ref())));
+        queue.write_buffer(
+            &self.geometry,
+            0,
+            bytemuck::cast_slice(&geometry(positions, &self.triangles, self.weld.as_ref())),
+        );
         Ok(())
     }
 

@@ -61,7 +61,14 @@ impl Viewer {
     }
 
     /// Upload a mesh (see [`MeshBuffers::new`] for the arrays).
-    pub fn set_mesh(&mut self, positions: &[f32], indices: &[u32], colors: &[f32], uvs: &[f32], weld: &[u32]) -> Result<(), String> {
+    pub fn set_mesh(
+        &mut self,
+        positions: &[f32],
+        indices: &[u32],
+        colors: &[f32],
+        uvs: &[f32],
+        weld: &[u32],
+    ) -> Result<(), String> {
         self.mesh = Some(MeshBuffers::new(&self.gpu.device, positions, indices, colors, uvs, weld)?);
         Ok(())
     }
