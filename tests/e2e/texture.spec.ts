@@ -316,6 +316,11 @@ test('the built-in bumpy torus is drawn with its own (u, v), split at both seams
   expect(pixelDiff(before, after)).toBeGreaterThan(0.005);
   expect(alternations(after)).toBeGreaterThanOrEqual(8);
   expect(smear(after)).toBeLessThan(SMEARED);
+  // Reset: the input again, still with its checker
+  await page.click('#surface-reset');
+  await expect(page.locator('.flow-panel[data-panel="0"]')).not.toHaveAttribute('data-steps', '3');
+  await expect(canvas).toHaveAttribute('data-shading', 'checker');
+  await expect(canvas).toHaveAttribute('data-texture', 'uv');
 });
 
 /** A torus OBJ (R = 1, r = 0.5, nu × nv) whose vt form the (nu + 1) × (nv + 1) grid of the unwrapped

@@ -13,12 +13,24 @@ describe("the kernels' meshes through the lab's texture module", () => {
   beforeAll(async () => {
     k = await loadKernels();
   });
+  const k_ = (name: string) => {
+    const d = k.exampleSurface(name);
+    const out = { p: d.positions, f: d.faces, uv: d.uvs! };
+    d.free();
+    return out;
+  };
   it('the examples declare their chart: tori and spheres, none on the genus-2 plate', () => {
     expect(exampleChart('bumpy-torus')).toBe('torus');
     expect(exampleChart('torus')).toBe('torus');
     expect(exampleChart('noisy-sphere')).toBe('sphere');
     expect(exampleChart('bumpy-blob')).toBe('sphere');
     expect(exampleChart('bumpy-genus-2')).toBeUndefined();
+  });
+  it('cells about square: u scaled by 2 on the spheres and the bumpy torus (R = 1, r = 0.5), by 3 on r = 0.4', () => {
+    for (const [name, k] of [['noisy-sphere', 2], ['bumpy-blob', 2], ['bumpy-torus', 2], ['torus', 3], ['noisy-torus', 3]] as const) {
+      const d = k_(name);
+      expect(squareCellScale(d.p, d.f, unwrapCorners(d.f, d.uv, exampleChart(name)!)), name).toEqual([k, 1]);
+    }
   });
   for (const [name, spreadU, spreadV] of [['bumpy-torus', 1 / 16, 1 / 8], ['noisy-sphere', 0.5, 0.5]] as const) {
     it(`${name}: after the split no triangle spans more than ½ (after scaling), positions gather back`, () => {

@@ -109,38 +109,31 @@ export function splitCorners(faces: Uint32Array, cornerUvs: ArrayLike<number>, k
 
 /**
  * Whole-number scales (k_u, k_v) of a chart's coordinates that make its checker cells about square
- * (docs/conventions.md#conv-texture-seams): the first fundamental form E du² + 2F du dv + G dv²
- * fitted by least squares to the squared lengths of the triangles' edges against their unwrapped
- * (Δu, Δv), then the longer unit scaled by round(√(E/G)) (or √(G/E)). Whole numbers keep a
- * periodic chart periodic. (1, 1) when the fit fails (degenerate input).
+ * (docs/conventions.md#conv-texture-seams): per triangle the derivatives ∂p/∂u and ∂p/∂v of the
+ * linear map from its corner (u, v) to its corners' positions, their lengths averaged with the
+ * triangles' areas as weights (the chart's singular points, small triangles, weigh little), then
+ * the longer unit scaled by the whole number nearest their ratio. Whole numbers keep a periodic
+ * chart periodic. (1, 1) when no triangle has a proper (u, v) triangle.
  */
 export function squareCellScale(positions: ArrayLike<number>, faces: Uint32Array, cornerUvs: ArrayLike<number>): [number, number] {
-  // normal equations of |Δp|² ≈ E Δu² + 2F Δu Δv + G Δv²
-  const a = new Float64Array(9), b = new Float64Array(3);
-  for (let t = 0; t + 2 < faces.length; t += 3)
-    for (let k = 0; k < 3; k++) {
-      const c = t + k, d = t + ((k + 1) % 3);
-      const du = cornerUvs[2 * d] - cornerUvs[2 * c], dv = cornerUvs[2 * d + 1] - cornerUvs[2 * c + 1];
-      let l2 = 0;
-      for (let x = 0; x < 3; x++) l2 += (positions[3 * faces[d] + x] - positions[3 * faces[c] + x]) ** 2;
-      const row = [du * du, 2 * du * dv, dv * dv];
-      if (!row.every(Number.isFinite) || !Number.isFinite(l2)) continue;
-      for (let i = 0; i < 3; i++) {
-        b[i] += row[i] * l2;
-        for (let j = 0; j < 3; j++) a[3 * i + j] += row[i] * row[j];
-      }
-    }
-  const det = (m: Float64Array) => m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
-  const d0 = det(a);
-  if (!(Math.abs(d0) > 0)) return [1, 1];
-  const solve = (i: number) => {
-    const m = a.slice();
-    for (let r = 0; r < 3; r++) m[3 * r + i] = b[r];
-    return det(m) / d0;
-  };
-  const [e, g] = [solve(0), solve(2)];
-  if (!(e > 0 && g > 0)) return [1, 1];
-  const ratio = Math.sqrt(e / g);
+  let lu = 0, lv = 0;
+  const e1 = [0, 0, 0], e2 = [0, 0, 0];
+  for (let t = 0; t + 2 < faces.length; t += 3) {
+    const [a, b, c] = [faces[t], faces[t + 1], faces[t + 2]];
+    const a1u = cornerUvs[2 * t + 2] - cornerUvs[2 * t], a1v = cornerUvs[2 * t + 3] - cornerUvs[2 * t + 1];
+    const a2u = cornerUvs[2 * t + 4] - cornerUvs[2 * t], a2v = cornerUvs[2 * t + 5] - cornerUvs[2 * t + 1];
+    const det = a1u * a2v - a2u * a1v;
+    if (!(Math.abs(det) > 0)) continue;
+    for (let x = 0; x < 3; x++) (e1[x] = positions[3 * b + x] - positions[3 * a + x]), (e2[x] = positions[3 * c + x] - positions[3 * a + x]);
+    const area = 0.5 * Math.hypot(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]);
+    const pu = Math.hypot(...[0, 1, 2].map((x) => (e1[x] * a2v - e2[x] * a1v) / det));
+    const pv = Math.hypot(...[0, 1, 2].map((x) => (e2[x] * a1u - e1[x] * a2u) / det));
+    if (!Number.isFinite(area * pu * pv)) continue;
+    lu += area * pu;
+    lv += area * pv;
+  }
+  if (!(lu > 0 && lv > 0)) return [1, 1];
+  const ratio = lu / lv;
   return ratio >= 1 ? [Math.max(1, Math.round(ratio)), 1] : [1, Math.max(1, Math.round(1 / ratio))];
 }
 

@@ -177,10 +177,10 @@ export class FlowPanel {
     });
   }
 
-  /** Back to the input mesh. */
-  reset(v: ParamValues): Promise<void> {
+  /** Back to the input mesh, drawn in `coloring` (a texture pattern stays on: it is the input's). */
+  reset(v: ParamValues, coloring: Coloring = this.colorKind): Promise<void> {
     if (!this.flow.input) return Promise.resolve();
-    this.draw(this.flow.input.positions, undefined);
+    this.draw(this.flow.input.positions, undefined, coloring);
     return this.load(this.flow.input, v);
   }
 

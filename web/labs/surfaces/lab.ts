@@ -112,7 +112,7 @@ class SurfacesLabView {
   /** Pause and reset every panel to the input mesh. */
   resetAll(): void {
     this.store.set({ playing: false });
-    this.panels.forEach((p) => void p.reset(this.settings().params));
+    this.panels.forEach((p) => void p.reset(this.settings().params, this.settings().colorMap));
   }
 
   /** The toolbars, their intents wired to the lab. */
