@@ -50,8 +50,9 @@ export function unwrapCorners(faces: Uint32Array, uvs: ArrayLike<number>, chart:
       v[k] = uvs[2 * i + 1];
       pole[k] = chart === 'sphere' && (v[k] <= POLE_EPS || v[k] >= 1 - POLE_EPS);
     }
-    const others = [0, 1, 2].filter((k) => !pole[k]);
-    if (others.length < 3 && others.length > 0) {
+    const poles = +pole[0] + +pole[1] + +pole[2];
+    const others = poles === 1 || poles === 2 ? [0, 1, 2].filter((k) => !pole[k]) : [];
+    if (others.length) {
       // unwrap the regular corners among themselves, then give each pole their mean
       const w = new Float64Array(others.map((k) => u[k]));
       const m = Math.max(...w);
@@ -126,8 +127,10 @@ export function squareCellScale(positions: ArrayLike<number>, faces: Uint32Array
     if (!(Math.abs(det) > 0)) continue;
     for (let x = 0; x < 3; x++) (e1[x] = positions[3 * b + x] - positions[3 * a + x]), (e2[x] = positions[3 * c + x] - positions[3 * a + x]);
     const area = 0.5 * Math.hypot(e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]);
-    const pu = Math.hypot(...[0, 1, 2].map((x) => (e1[x] * a2v - e2[x] * a1v) / det));
-    const pv = Math.hypot(...[0, 1, 2].map((x) => (e2[x] * a1u - e1[x] * a2u) / det));
+    const du = (x: number) => (e1[x] * a2v - e2[x] * a1v) / det;
+    const dv = (x: number) => (e2[x] * a1u - e1[x] * a2u) / det;
+    const pu = Math.sqrt(du(0) ** 2 + du(1) ** 2 + du(2) ** 2);
+    const pv = Math.sqrt(dv(0) ** 2 + dv(1) ** 2 + dv(2) ** 2);
     if (!Number.isFinite(area * pu * pv)) continue;
     lu += area * pu;
     lv += area * pv;
