@@ -20,8 +20,18 @@ export interface ConformalFlowOptions {
   constraints?: ConformalConstraintsName;
 }
 
+/** Explicit (forward Euler) MCF's options: MCF's keys without the solver (the kernels' McfOptions;
+ *  the step is a fraction of the stable limit, docs/mcf.md#mcf-explicit). */
+export interface ExplicitMcfFlowOptions {
+  flow: 'explicit-mcf';
+  laplacian: LaplacianName;
+  fixedLaplacian: boolean;
+  normalize: NormalizationName;
+  fixBoundary: boolean;
+}
+
 /** The options object the kernels' SurfaceFlow takes: the flow and its options. */
-export type FlowOptions = McfFlowOptions | ConformalFlowOptions;
+export type FlowOptions = McfFlowOptions | ConformalFlowOptions | ExplicitMcfFlowOptions;
 
 /** One step's numbers (the kernels' JSON report plus the wall time of the step). */
 export interface FlowReport {

@@ -1,11 +1,12 @@
 //! The surface flows behind one constructor: [`SurfaceFlowKind`] names them, [`SurfaceOptions`] is
-//! the options object (`{"flow": "mcf", "laplacian": "cotan", …}` or `{"flow": "conformal", …}`),
+//! the options object (`{"flow": "mcf", "laplacian": "cotan", …}`, `{"flow": "explicit-mcf", …}`
+//! with the same keys, or `{"flow": "conformal", …}`),
 //! and [`surface_stepper`] builds the [`SurfaceStepper`] it names.
 
 use decflow_conformal::{ConformalFlow, ConformalOptions};
 use decflow_core::{ChoiceMetadata, Coded, ErrorCode, KernelError, NamedChoice, SurfaceStepper};
 use decflow_dec::TriangleMesh;
-use decflow_mcf::{ImplicitMcf, McfOptions};
+use decflow_mcf::{ExplicitMcf, ImplicitMcf, McfOptions, DEFAULT_EXPLICIT_FRACTION};
 use serde_json::{Map, Value};
 
 /// Facts about a surface flow.
@@ -15,7 +16,8 @@ pub struct SurfaceFlowSpec {
     /// step the user gives in world units.
     pub adaptive_default: bool,
     /// The default step in the flow's scale-free unit (MCF: multiples of its time unit, h² or 1;
-    /// conformal: τ, [`decflow_conformal::DEFAULT_TAU`]).
+    /// conformal: τ, [`decflow_conformal::DEFAULT_TAU`]; explicit MCF: the fraction of its stable
+    /// limit, [`decflow_mcf::DEFAULT_EXPLICIT_FRACTION`]).
     pub default_step: f64,
 }
 
@@ -40,6 +42,11 @@ decflow_core::named_choice! {
         Conformal { name: "conformal", label: "conformal (spin transformations)",
             description: "Conformal Willmore flow in curvature space realised by spin transformations; closed surfaces of any genus.",
             spec: SurfaceFlowSpec { adaptive_default: true, default_step: decflow_conformal::DEFAULT_TAU } },
+        /// Explicit (forward Euler) mean curvature flow with any Laplacian, its step a fraction of
+        /// the stable limit 2/λ_max(M⁻¹L) (Desbrun et al. 1999; docs/mcf.md#mcf-explicit).
+        ExplicitMcf { name: "explicit-mcf", label: "explicit mean curvature flow",
+            description: "Forward Euler mean curvature flow f ← f − t M⁻¹L f, its step a fraction (default 0.9) of the stable limit 2/λ_max(M⁻¹L) estimated by power iteration.",
+            spec: SurfaceFlowSpec { adaptive_default: false, default_step: DEFAULT_EXPLICIT_FRACTION } },
     }
 }
 
@@ -48,6 +55,8 @@ decflow_core::named_choice! {
 pub enum SurfaceOptions {
     /// Implicit MCF.
     Mcf(McfOptions),
+    /// Explicit MCF (the same options; the solver ones are not used).
+    ExplicitMcf(McfOptions),
     /// The conformal flow.
     Conformal(ConformalOptions),
 }
@@ -62,6 +71,7 @@ impl SurfaceOptions {
         match self {
             SurfaceOptions::Mcf(_) => SurfaceFlowKind::Mcf,
             SurfaceOptions::Conformal(_) => SurfaceFlowKind::Conformal,
+            SurfaceOptions::ExplicitMcf(_) => SurfaceFlowKind::ExplicitMcf,
         }
     }
 
@@ -81,6 +91,7 @@ impl SurfaceOptions {
         Ok(match kind {
             SurfaceFlowKind::Mcf => SurfaceOptions::Mcf(serde_json::from_value(rest).map_err(invalid)?),
             SurfaceFlowKind::Conformal => SurfaceOptions::Conformal(serde_json::from_value(rest).map_err(invalid)?),
+            SurfaceFlowKind::ExplicitMcf => SurfaceOptions::ExplicitMcf(serde_json::from_value(rest).map_err(invalid)?),
         })
     }
 }
@@ -97,5 +108,6 @@ pub fn surface_stepper(
     Ok(match options {
         SurfaceOptions::Mcf(o) => Box::new(ImplicitMcf::new(mesh, positions, o).map_err(|e| e.kernel_error())?),
         SurfaceOptions::Conformal(o) => Box::new(ConformalFlow::new(mesh, positions, o).map_err(|e| e.kernel_error())?),
+        SurfaceOptions::ExplicitMcf(o) => Box::new(ExplicitMcf::new(mesh, positions, o).map_err(|e| e.kernel_error())?),
     })
 }

@@ -22,13 +22,7 @@ impl ImplicitMcf {
     ///
     /// Errors: [`McfError::Laplacian`].
     pub(crate) fn assemble(&mut self, t: f64) -> Result<f64, McfError> {
-        let o = self.options;
-        o.laplacian.weights_into(&self.mesh, &self.positions, &mut self.weights)?;
-        if self.fixed_lap.is_none() {
-            self.use_pattern_of_weights();
-            self.pattern.laplacian_values(&self.weights.weights, o.laplacian_shift, &mut self.lap);
-        }
-        self.mark_held();
+        self.assemble_laplacian()?;
         let n = self.mesh.n_vertices();
         let lap = self.fixed_lap.as_ref().unwrap_or(&self.lap);
         let (mass, p) = (&self.weights.mass, &self.positions);
@@ -50,6 +44,27 @@ impl ImplicitMcf {
         }
         let unit = self.time_unit();
         Ok(if unit > 0.0 { t / unit } else { f64::INFINITY })
+    }
+
+    /// L (on `pattern`, or the frozen L of the input in fixed-Laplacian mode) and M at the current
+    /// positions, and the held vertices: what both the implicit step and the explicit one
+    /// (`crate::explicit`) need. Read them back with [`Self::current_laplacian`].
+    ///
+    /// Errors: [`McfError::Laplacian`].
+    pub(crate) fn assemble_laplacian(&mut self) -> Result<(), McfError> {
+        let o = self.options;
+        o.laplacian.weights_into(&self.mesh, &self.positions, &mut self.weights)?;
+        if self.fixed_lap.is_none() {
+            self.use_pattern_of_weights();
+            self.pattern.laplacian_values(&self.weights.weights, o.laplacian_shift, &mut self.lap);
+        }
+        self.mark_held();
+        Ok(())
+    }
+
+    /// The L values of the last [`Self::assemble_laplacian`], one per entry of `pattern`.
+    pub(crate) fn current_laplacian(&self) -> &[f64] {
+        self.fixed_lap.as_ref().unwrap_or(&self.lap)
     }
 
     /// Held vertices: unreferenced, zero (or non-finite) mass, fixed boundary.

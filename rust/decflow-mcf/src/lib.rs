@@ -27,6 +27,10 @@
 //! sign, and when the triangulation degenerates ([`quality`]: too many faces turned over in one
 //! step, or a growing share of sliver triangles). Every error has a stable code ([`McfError`]).
 //!
+//! **Explicit flow.** [`ExplicitMcf`] (`explicit`): forward Euler f ← f − t M⁻¹ L f with the same
+//! operators, normalisations and guards, its step a fraction of the stable limit 2/λ_max(M⁻¹L)
+//! estimated by power iteration (docs/mcf.md#mcf-explicit), for the seed's Figure 3 race.
+//!
 //! **Colouring / plots.** Mean curvature and the Willmore energy come from the geometry layer
 //! ([`decflow_dec::geometry::MeshGeometry`]). The flow implements
 //! [`decflow_core::SurfaceStepper`].
@@ -36,6 +40,7 @@
 
 mod assemble;
 mod error;
+pub mod explicit;
 mod normalize;
 mod options;
 pub mod quality;
@@ -46,6 +51,7 @@ mod stepper;
 pub use decflow_dec::operators::laplacian::LaplacianKind;
 pub use decflow_solve::SolverChoice;
 pub use error::McfError;
+pub use explicit::{ExplicitMcf, ExplicitStepReport, DEFAULT_EXPLICIT_FRACTION};
 pub use options::{McfOptions, Normalization, DEFAULT_QUALITY_FRACTION, QUALITY_WARNING_FRACTION};
 pub use report::{McfState, McfStepReport, Phase};
 pub use stepper::ImplicitMcf;

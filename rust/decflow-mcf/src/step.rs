@@ -41,8 +41,20 @@ impl ImplicitMcf {
         mark(Phase::Assembled);
         let mut report = self.empty_report(t, ratio);
         self.solve(&mut report, mark)?;
-        let mut next = self.solved_positions()?;
-        self.normalize(&mut next, &mut report)?;
+        let next = self.solved_positions()?;
+        self.commit_step(next, &mut report)?;
+        mark(Phase::Normalized);
+        Ok(report)
+    }
+
+    /// The end of a step, implicit or explicit (`crate::explicit`): normalise `next`, refuse a
+    /// collapsed area and a degenerate triangulation (the guards), then commit it and count the
+    /// step. Fills `area`, `volume`, `max_displacement` and the guard counts of `report`.
+    ///
+    /// Errors (positions unchanged): [`McfError::Degenerate`], [`McfError::Crumpling`],
+    /// [`McfError::Slivers`], [`McfError::Geometry`].
+    pub(crate) fn commit_step(&mut self, mut next: Vec<[f64; 3]>, report: &mut McfStepReport) -> Result<(), McfError> {
+        self.normalize(&mut next, report)?;
         let g = MeshGeometry::new(&self.mesh, &next)?;
         let area = g.total_area();
         if self.a0 > 0.0 && !(area > 0.0) {
@@ -50,16 +62,15 @@ impl ImplicitMcf {
         }
         report.area = area;
         report.volume = g.enclosed_volume();
-        self.check_quality(&next, &mut report)?;
+        self.check_quality(&next, report)?;
         report.max_displacement =
             next.iter().zip(&self.positions).map(|(p, q)| decflow_dec::vec3::distance(*p, *q)).fold(0.0, f64::max);
         self.positions = next;
         self.steps += 1;
-        mark(Phase::Normalized);
-        Ok(report)
+        Ok(())
     }
 
-    fn empty_report(&self, t: f64, step_ratio: f64) -> McfStepReport {
+    pub(crate) fn empty_report(&self, t: f64, step_ratio: f64) -> McfStepReport {
         McfStepReport {
             step: self.steps + 1,
             t,

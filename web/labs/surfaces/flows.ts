@@ -117,9 +117,30 @@ const CONFORMAL: FlowUi = {
   }),
 };
 
+/** Explicit (forward Euler) MCF (docs/mcf.md#mcf-explicit): the step a fraction of the stable limit
+ *  2/λ_max(M⁻¹L) (power iteration every step); MCF's normalisation, fixed-L and boundary settings. */
+const EXPLICIT_MCF: FlowUi = {
+  name: 'explicit-mcf',
+  label: flow('explicit-mcf')?.label ?? 'explicit mean curvature flow',
+  usesLaplacian: true,
+  stepKey: 'frac',
+  adaptive: flow('explicit-mcf')?.adaptive_default ?? false,
+  params: [
+    { key: 'frac', kind: 'number', label: 'fraction of t_max', title: 'Explicit MCF step as a fraction of its stable limit 2/λ_max(M⁻¹L); above 1 it blows up',
+      default: flow('explicit-mcf')?.default_step ?? 0.9, min: 0.01, max: 2 },
+  ],
+  options: (v, laplacian) => ({
+    flow: 'explicit-mcf',
+    laplacian,
+    normalize: v.norm as never,
+    fixedLaplacian: v.fixed === true,
+    fixBoundary: v.fixbd === true,
+  }),
+};
+
 /** Every flow of the kernels' list, in its order (a flow the lab has no description for would be
  *  a build-time type error here). */
-export const FLOWS: Record<SurfaceFlowName, FlowUi> = { mcf: MCF, conformal: CONFORMAL };
+export const FLOWS: Record<SurfaceFlowName, FlowUi> = { mcf: MCF, conformal: CONFORMAL, 'explicit-mcf': EXPLICIT_MCF };
 export const FLOW_NAMES: readonly SurfaceFlowName[] = SURFACE_FLOW.choices.map((c) => c.name);
 
 /** Every parameter of every flow. */
