@@ -23,6 +23,7 @@ const COMMANDS = {
   ops: [(k) => `DEC operators (d0, d1, hodge stars, a Laplacian${list(k, 'laplacian')}) of an OBJ mesh`, './commands/ops.mjs'],
   mcf: [(k) => `implicit mean curvature flow of an OBJ mesh${list(k, 'laplacian')}`, './commands/mcf.mjs'],
   conformal: [() => 'conformal curvature flow (spin transformations) of a closed OBJ mesh (any genus)', './commands/conformal.mjs'],
+  race: [() => "the seed's Figure 3: flows on one mesh for the same wall time, each at its largest stable step", './commands/race.mjs'],
   complex: [(k) => `f-vector, Euler characteristic, Betti numbers (and Hodge stars with --dual${list(k, 'dual_area')}) of a simplicial complex`, './commands/complex.mjs'],
   cycles: [() => 'Betti numbers over ℚ and ℤ₂ and homology generators (H1, H2) of a mesh or complex', './commands/cycles.mjs'],
   hodge: [() => 'Hodge decomposition of a 1-form on a closed surface (exact, coexact, harmonic)', './commands/hodge.mjs'],

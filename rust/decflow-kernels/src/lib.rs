@@ -8,7 +8,9 @@
 //!   menus and the generated TS types all come from it;
 //! * [`surface`] — the surface-flow options as one serde value and the constructor that picks the
 //!   stepper ([`surface::surface_stepper`]), [`adaptive`] — the adaptive step (halve a refused
-//!   step up to four times).
+//!   step up to four times);
+//! * [`race`] — the seed's Figure 3 race: each flow at its own largest stable step for the same
+//!   wall-clock budget ([`race::RaceFlow`], [`race::race`]).
 //!
 //! Pure functions over plain data; no web dependencies.
 
@@ -22,6 +24,7 @@ pub use decflow_solve as solve;
 
 pub mod adaptive;
 pub mod choices;
+pub mod race;
 pub mod surface;
 
 /// Version of the kernels (the workspace version).

@@ -183,6 +183,13 @@ impl Mesh {
     }
 }
 
+impl Mesh {
+    /// The connectivity, for the classes that run flows on a mesh (`RaceFlow`).
+    pub(crate) fn triangle_mesh(&self) -> &TriangleMesh {
+        &self.mesh
+    }
+}
+
 /// An OBJ file parsed without building the connectivity: flat typed arrays for a Worker to post
 /// (transferable) and the reader's counts. `Mesh.fromArrays(positions, faces)` builds the mesh.
 #[wasm_bindgen]

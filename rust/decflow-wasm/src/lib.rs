@@ -4,7 +4,8 @@
 //! typed options); reports out as the kernels' serde JSON; errors thrown as JS `Error`s carrying
 //! the kernel's `code` and `retrySmallerStep` ([`error`]). One class per family: [`SurfaceFlow`]
 //! over the kernels' `SurfaceStepper` (implicit MCF or the conformal flow, chosen by
-//! `options.flow`), [`CurveFlow`] over the curves' `CurveStepper`. Every named choice is exported
+//! `options.flow`), [`RaceFlow`] over the kernels' race (the seed's Figure 3: a flow at its own
+//! largest stable step), [`CurveFlow`] over the curves' `CurveStepper`. Every named choice is exported
 //! by [`choices_json`]. A Rust panic cannot unwind on wasm32, so a panic hook records its message;
 //! the JS wrapper (`web/wasm/kernels.ts`, `cli/wasm.mjs`) reads it with `takeLastPanic()`.
 
@@ -18,6 +19,7 @@ mod dec_lab;
 mod error;
 mod mesh;
 mod panic;
+mod race;
 mod surface;
 
 #[cfg(feature = "bench")]
@@ -29,6 +31,7 @@ pub use dec::*;
 pub use dec_lab::*;
 pub use mesh::*;
 pub use panic::*;
+pub use race::*;
 pub use surface::*;
 
 use wasm_bindgen::prelude::*;
