@@ -23,7 +23,7 @@ its set-up counted), one after another, each at its own largest stable step:
   explicit-mcf   forward Euler MCF (also explicit-mcf:NAME; cotan by default) at 0.9 of its stable
       limit 2/λ_max(M⁻¹L), λ_max by power iteration every step.
 Default LIST: ${DEFAULT_FLOWS}. A flow takes another step while its clock is under S and the next
-step, if as long as its longest so far, would not end more than 10 % past S (every flow takes at least one step);
+step, if as long as the last one, would not end more than 10 % past S (every flow takes at least one step);
 --max-steps N stops each flow after N steps. A flow that is refused (a refusal a smaller step cannot
 fix, or one left after the halvings) keeps its last good state and says why in "stopped".
 JSON: {"seconds": S, "flows": [{"flow", "steps", "step_sizes", "seconds", "willmore", "volume", "area",
@@ -54,9 +54,9 @@ function raceOne(k, mesh, positions, entry, { seconds, maxSteps }) {
   const flow = guard(k, `setting up ${entry}`, () => new k.RaceFlow(mesh, positions, entry));
   try {
     const start = JSON.parse(flow.summaryJson(0));
-    let longest = 0;
+    let last = 0;
     let steps = 0;
-    while (flow.stopped === undefined && steps < maxSteps && (steps === 0 || (elapsed() < seconds && elapsed() + longest <= 1.1 * seconds))) {
+    while (flow.stopped === undefined && steps < maxSteps && (steps === 0 || (elapsed() < seconds && elapsed() + last <= 1.1 * seconds))) {
       const s = performance.now();
       try {
         guard(k, `${entry} step ${steps + 1}`, () => flow.step());
@@ -64,7 +64,7 @@ function raceOne(k, mesh, positions, entry, { seconds, maxSteps }) {
         if (e instanceof CliError) throw e;
         break; // the kernels keep the last good state and say why in `stopped`
       }
-      longest = Math.max(longest, (performance.now() - s) / 1000);
+      last = (performance.now() - s) / 1000;
       steps++;
     }
     return { summary: JSON.parse(flow.summaryJson(elapsed())), start };

@@ -18,15 +18,16 @@ const obj = (p: ArrayLike<number>, f: ArrayLike<number>) => {
 };
 let blob = '';
 let grid = '';
-/** W of the blob as the kernels measure it (the SurfaceFlow's state before any step). */
+/** W of the noisy sphere as the kernels measure it (the SurfaceFlow's state before any step). */
 let w0 = 0;
 
 const KEYS = ['area', 'flow', 'qc_mean', 'seconds', 'step_sizes', 'steps', 'volume', 'willmore'];
 
 beforeAll(async () => {
   const k = await loadKernels();
-  const b = k.exampleSurface('bumpy-blob', 3);
-  blob = join(dir, 'blob.obj');
+  // 642 vertices, W ≈ 135 (the round sphere's is 4π): room for every flow to lower it
+  const b = k.exampleSurface('noisy-sphere', 3);
+  blob = join(dir, 'noisy-sphere.obj');
   writeFileSync(blob, obj(b.positions, b.faces));
   const f = new k.SurfaceFlow(b.positions, b.faces, '{}');
   w0 = JSON.parse(f.state()).willmore;
@@ -68,7 +69,7 @@ describe('decflow race', () => {
     // the largest stable steps: conformal τ ≤ 1; explicit MCF many more, far smaller steps than implicit
     expect(Math.max(...conformal.step_sizes)).toBeLessThanOrEqual(1);
     expect(explicit.steps).toBeGreaterThan(cotan.steps);
-    expect(Math.max(...explicit.step_sizes)).toBeLessThan(Math.min(...cotan.step_sizes));
+    expect(explicit.step_sizes[0]).toBeLessThan(cotan.step_sizes[0] / 100);
   });
 
   it('--max-steps caps the steps; Laplacian aliases and flow:laplacian name the flows', () => {
@@ -84,7 +85,6 @@ describe('decflow race', () => {
     expect(conformal.qc_mean).toBe(1);
     expect(conformal.stopped).toMatch(/set-up failed: .*boundary/);
     expect(cotan.steps).toBeGreaterThanOrEqual(1);
-    expect(cotan.stopped).toBeUndefined();
   });
 
   it('unknown flows and bad numbers are usage errors naming the choices', () => {

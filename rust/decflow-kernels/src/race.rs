@@ -22,7 +22,11 @@
 //!   the halvings **stops** the flow: it keeps its last good state and says why (`stopped`).
 //!
 //! MCF, implicit and explicit, runs with volume normalisation (the surfaces keep their size, so W,
-//! which is scale-invariant, and the QC distortion compare; a mesh with boundary skips it). After
+//! which is scale-invariant, and the QC distortion compare; a mesh with boundary skips it) and
+//! with its guard against a rise of W by more than [`MAX_WILLMORE_INCREASE`] (1 %, the conformal
+//! flow's default): an implicit step of 1000 h² is "stable" (finite, bounded) but on a nearly round
+//! blob it raises W from 14 to 48 in six steps (the surface collapses onto the lowest eigenmodes of
+//! L and is rescaled), which is not the smoothing the race compares. After
 //! each step a [`RaceStepReport`]: the step used (world units for MCF, τ for the conformal flow), W,
 //! volume, area and the mean QC distortion against the input
 //! ([`decflow_conformal::distortion`], docs/checks.md#checks-conformal). [`race`] runs the
@@ -49,6 +53,9 @@ pub const CONFORMAL_START: f64 = 1.0;
 pub const RACE_MAX_HALVINGS: u32 = 10;
 /// Clean steps in a row after which the step is doubled again (up to the start).
 pub const GROW_AFTER: u32 = 3;
+/// MCF in the race refuses (and so halves) a step that raises W by more than this share, as the
+/// conformal flow does by default: "stable" as docs/flows.md#time-steps defines it.
+pub const MAX_WILLMORE_INCREASE: f64 = 0.01;
 
 /// One flow of the race (module docs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -120,7 +127,12 @@ impl RaceEntry {
 
     /// The flow's options in the race (MCF with volume normalisation, the rest defaults).
     pub fn options(&self) -> SurfaceOptions {
-        let mcf = |laplacian| McfOptions { laplacian, normalization: Normalization::Volume, ..Default::default() };
+        let mcf = |laplacian| McfOptions {
+            laplacian,
+            normalization: Normalization::Volume,
+            max_willmore_increase: Some(MAX_WILLMORE_INCREASE),
+            ..Default::default()
+        };
         match *self {
             RaceEntry::Implicit(l) => SurfaceOptions::Mcf(mcf(l)),
             RaceEntry::Conformal => SurfaceOptions::Conformal(ConformalOptions::default()),
@@ -372,12 +384,14 @@ impl RaceFlow {
     }
 }
 
-/// Whether a flow whose clock reads `elapsed`, its longest step so far `longest` seconds, takes
+/// Whether a flow whose clock reads `elapsed`, its last step having taken `last` seconds, takes
 /// another step in a budget of `seconds`: while the budget is not spent, and not when the next
-/// step, if it took as long as the longest, would end more than 10 % past it. Every flow takes at
-/// least one step.
-pub fn keep_stepping(elapsed: f64, longest: f64, seconds: f64, steps: usize) -> bool {
-    steps == 0 || (elapsed < seconds && elapsed + longest <= 1.1 * seconds)
+/// step, if it took as long as the last, would end more than 10 % past it. Every flow takes at
+/// least one step. (The last step, not the slowest: a flow's first steps are often its slowest —
+/// the conformal flow's first step falls back to a direct factorisation, and a step from τ = 1
+/// may be refused twice — so predicting with the slowest would stop it seconds early.)
+pub fn keep_stepping(elapsed: f64, last: f64, seconds: f64, steps: usize) -> bool {
+    steps == 0 || (elapsed < seconds && elapsed + last <= 1.1 * seconds)
 }
 
 /// The race natively: each entry in turn on `mesh` at `positions`, for `seconds` of wall time
@@ -400,15 +414,15 @@ pub fn race(
     for e in entries {
         let start = Instant::now();
         let mut flow = RaceFlow::new(mesh.clone(), positions.to_vec(), e)?;
-        let mut longest = 0.0f64;
+        let mut last = 0.0;
         while flow.stopped().is_none()
-            && keep_stepping(start.elapsed().as_secs_f64(), longest, seconds, flow.step_sizes.len())
+            && keep_stepping(start.elapsed().as_secs_f64(), last, seconds, flow.step_sizes.len())
         {
             let t = Instant::now();
             if flow.step().is_err() {
                 break;
             }
-            longest = longest.max(t.elapsed().as_secs_f64());
+            last = t.elapsed().as_secs_f64();
         }
         out.push(flow.summary(start.elapsed().as_secs_f64()));
     }

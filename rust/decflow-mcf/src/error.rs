@@ -45,6 +45,15 @@ pub enum McfError {
         /// The allowed share.
         limit: f64,
     },
+    /// The step raised the Willmore energy by more than `McfOptions::max_willmore_increase`.
+    EnergyIncrease {
+        /// W before the step.
+        before: f64,
+        /// W after it.
+        after: f64,
+        /// The allowed relative rise.
+        limit: f64,
+    },
     /// The step raised the number of sliver faces above the allowed share
     /// ([`crate::quality`]).
     Slivers {
@@ -82,6 +91,11 @@ impl fmt::Display for McfError {
             McfError::Crumpling { turned, faces, first, limit } => write!(
                 f,
                 "the surface is crumpling: {turned} of {faces} faces turned over in this step (more than {:.0} %, first face {first}); {KEPT}; a smaller step may get past it",
+                limit * 100.0
+            ),
+            McfError::EnergyIncrease { before, after, limit } => write!(
+                f,
+                "the Willmore energy rose from {before:.6} to {after:.6} in this step (more than {:.1} %); {KEPT}; a smaller step may get past it",
                 limit * 100.0
             ),
             McfError::Slivers { slivers, before, faces, first, limit } => write!(
@@ -136,6 +150,7 @@ impl Coded for McfError {
             McfError::Degenerate(_) => ErrorCode::DegenerateSurface,
             McfError::Crumpling { .. } => ErrorCode::Crumpling,
             McfError::Slivers { .. } => ErrorCode::Slivers,
+            McfError::EnergyIncrease { .. } => ErrorCode::EnergyIncrease,
         }
     }
 }

@@ -56,6 +56,10 @@ pub struct McfOptions {
     /// Refuse a step that raises the number of sliver faces (a corner angle below 1°) above this
     /// share of the faces [0.25; 1 or more turns it off].
     pub max_sliver_fraction: f64,
+    /// Refuse a step that raises the Willmore energy by more than this share (e.g. 0.01, as the
+    /// conformal flow's guard; docs/mcf.md#mcf-guards) [none: off]. The race of the seed's Figure 3
+    /// turns it on, so that "stable" means what docs/flows.md#time-steps says: W does not grow.
+    pub max_willmore_increase: Option<f64>,
 }
 
 /// Default of [`McfOptions::max_flipped_fraction`] and [`McfOptions::max_sliver_fraction`]: a
@@ -81,6 +85,7 @@ impl Default for McfOptions {
             laplacian_shift: 0.0,
             max_flipped_fraction: DEFAULT_QUALITY_FRACTION,
             max_sliver_fraction: DEFAULT_QUALITY_FRACTION,
+            max_willmore_increase: None,
         }
     }
 }
@@ -107,6 +112,9 @@ impl McfOptions {
         }
         if !(self.max_flipped_fraction >= 0.0) || !(self.max_sliver_fraction >= 0.0) {
             return Err("maxFlippedFraction and maxSliverFraction must be ≥ 0");
+        }
+        if self.max_willmore_increase.is_some_and(|w| !(w >= 0.0)) {
+            return Err("maxWillmoreIncrease must be ≥ 0");
         }
         Ok(())
     }

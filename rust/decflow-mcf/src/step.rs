@@ -51,8 +51,8 @@ impl ImplicitMcf {
     /// collapsed area and a degenerate triangulation (the guards), then commit it and count the
     /// step. Fills `area`, `volume`, `max_displacement` and the guard counts of `report`.
     ///
-    /// Errors (positions unchanged): [`McfError::Degenerate`], [`McfError::Crumpling`],
-    /// [`McfError::Slivers`], [`McfError::Geometry`].
+    /// Errors (positions unchanged): [`McfError::Degenerate`], [`McfError::EnergyIncrease`] (when
+    /// the option is on), [`McfError::Crumpling`], [`McfError::Slivers`], [`McfError::Geometry`].
     pub(crate) fn commit_step(&mut self, mut next: Vec<[f64; 3]>, report: &mut McfStepReport) -> Result<(), McfError> {
         self.normalize(&mut next, report)?;
         let g = MeshGeometry::new(&self.mesh, &next)?;
@@ -62,6 +62,12 @@ impl ImplicitMcf {
         }
         report.area = area;
         report.volume = g.enclosed_volume();
+        if let Some(limit) = self.options.max_willmore_increase {
+            let (before, after) = (self.willmore_energy(), g.willmore_energy());
+            if after > before * (1.0 + limit) {
+                return Err(McfError::EnergyIncrease { before, after, limit });
+            }
+        }
         self.check_quality(&next, report)?;
         report.max_displacement =
             next.iter().zip(&self.positions).map(|(p, q)| decflow_dec::vec3::distance(*p, *q)).fold(0.0, f64::max);

@@ -2,6 +2,7 @@
 //! dense eigen-solve, and the stability bound t_max = 2/λ_max seen from both sides — at 0.9 t_max
 //! the flow stays bounded over many steps, at 1.8 t_max (the step doubled) it blows up.
 
+use decflow_core::Coded;
 use decflow_dec::generate::examples;
 use decflow_dec::geometry::willmore_energy;
 use decflow_dec::TriangleMesh;
@@ -113,7 +114,18 @@ fn at_twice_that_step_the_flow_blows_up() {
             // until a coordinate overflows
             assert!(matches!(err, Some(McfError::NonFinite { .. })) || radius > 1e3 * r0, "{err:?}, radius {radius}");
         }
-        // with the guard on (the defaults) the umbrella flows' crumpling is refused, the last good mesh kept
+        // with the energy guard on, the first step that raises W by more than 1 % is refused
+        let o = McfOptions { max_willmore_increase: Some(0.01), ..unguarded(lap) };
+        let mut flow = ExplicitMcf::new(mesh.clone(), p.clone(), o).unwrap();
+        let refused = (0..20).find_map(|_| {
+            let before = flow.positions().to_vec();
+            flow.step(1.8).err().map(|e| (e, before))
+        });
+        let (err, before) = refused.expect("the energy guard refuses a step");
+        assert!(matches!(err, McfError::EnergyIncrease { .. }), "{lap:?}: {err}");
+        assert_eq!(flow.positions(), &before[..], "the last good mesh is kept");
+        assert!(err.retry_smaller_step());
+        // with the quality guard on (the defaults) the umbrella flows' crumpling is refused, the last good mesh kept
         if lap != LaplacianKind::Cotan {
             let mut flow = ExplicitMcf::new(mesh.clone(), p.clone(), McfOptions::with_laplacian(lap)).unwrap();
             let refused = (0..50).find_map(|_| {
