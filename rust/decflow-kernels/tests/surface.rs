@@ -7,7 +7,8 @@ use decflow_kernels::surface::{surface_stepper, SurfaceFlowKind, SurfaceOptions}
 
 #[test]
 fn options_parse_with_the_flow_default_and_refuse_unknown_keys_and_names() {
-    let o = SurfaceOptions::from_json(r#"{"laplacian": "umbrella", "normalize": "volume", "fixBoundary": true}"#).unwrap();
+    let o =
+        SurfaceOptions::from_json(r#"{"laplacian": "umbrella", "normalize": "volume", "fixBoundary": true}"#).unwrap();
     let SurfaceOptions::Mcf(m) = o else { panic!("mcf is the default flow") };
     assert_eq!(m.laplacian.name(), "umbrella");
     assert!(m.fix_boundary);
@@ -26,7 +27,10 @@ fn options_parse_with_the_flow_default_and_refuse_unknown_keys_and_names() {
         assert_eq!(e.code, ErrorCode::InvalidOption, "{bad}: {e}");
     }
     let e = SurfaceOptions::from_json(r#"{"laplacian": "cotangent"}"#).unwrap_err();
-    assert!(e.message.contains("unknown Laplacian 'cotangent' (use cotan, umbrella, scale-umbrella, intrinsic-delaunay)"), "{e}");
+    assert!(
+        e.message.contains("unknown Laplacian 'cotangent' (use cotan, umbrella, scale-umbrella, intrinsic-delaunay)"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -56,4 +60,22 @@ fn adaptive_step_halves_a_refused_step_and_reports_it() {
     let mut f2 = surface_stepper(m, p, o).unwrap();
     let r = adaptive_step(&mut *f2, 0.1, MAX_HALVINGS, &mut |_| {}).unwrap();
     assert_eq!((r.halvings, r.step_used), (0, 0.1));
+}
+
+#[test]
+fn explicit_mcf_takes_the_mcf_options_and_steps_a_fraction_of_its_stable_limit() {
+    let o = SurfaceOptions::from_json(r#"{"flow": "explicit-mcf", "laplacian": "umbrella", "normalize": "volume"}"#)
+        .unwrap();
+    assert_eq!(o.kind(), SurfaceFlowKind::ExplicitMcf);
+    let SurfaceOptions::ExplicitMcf(m) = o else { panic!() };
+    assert_eq!(m.laplacian.name(), "umbrella");
+    assert!(SurfaceOptions::from_json(r#"{"flow": "explicit-mcf", "eigen": {}}"#).is_err());
+    let (mesh, p) = examples::noisy_sphere(2, 0.3, 4);
+    let mut flow = surface_stepper(mesh, p, o).unwrap();
+    assert_eq!(flow.time_unit(), 1.0, "the step is a fraction of t_max");
+    let r = flow.step(0.9).unwrap();
+    let (t, t_max) = (r["t"].as_f64().unwrap(), r["t_max"].as_f64().unwrap());
+    assert!((t - 0.9 * t_max).abs() <= 1e-15 * t_max && r["willmore"].as_f64().unwrap() > 0.0, "{r}");
+    let e = flow.step(-1.0).unwrap_err();
+    assert_eq!(e.code, ErrorCode::InvalidStep);
 }
