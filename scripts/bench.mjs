@@ -1,7 +1,8 @@
 // `npm run bench [-- --reps N --filter TEXT] [--references] [--io]`: every named case natively (cargo, release) and in
 // WASM under Node, repeated; prints a table of medians and the WASM/native ratio, plus machine info.
 // Then the bytes of the optimised static build (`npm run build`, scripts/bytes.mjs), per file and
-// per lab; left out when --filter names something else, or with --no-bytes.
+// per lab, per file, beside the targets; left out when --filter names something else, or with
+// --no-bytes; `--filter bytes` prints only these (no timed cases).
 import { spawn } from 'node:child_process';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
@@ -19,6 +20,7 @@ const noBytes = process.argv.includes('--no-bytes');
 const passthrough = process.argv.slice(2).filter((a) => a !== '--references' && a !== '--no-bytes' && a !== '--io');
 const filterAt = passthrough.indexOf('--filter');
 const bytes = !noBytes && (filterAt < 0 || 'bytes'.includes(passthrough[filterAt + 1] ?? ''));
+const onlyBytes = bytes && filterAt >= 0 && passthrough[filterAt + 1] === 'bytes';
 
 function collect(cmd, args, opts) {
   return new Promise((ok, fail) => {
@@ -55,7 +57,18 @@ async function referenceEnv() {
   return py;
 }
 
+/** The bytes rows: the optimised static build, then what each page of it fetches. */
+async function printBytes() {
+  log('bytes: the optimised static build (npm run build), then the built site in headless Chromium');
+  await buildSite({ optimize: true });
+  console.log(await bytesReport());
+}
+
 await bootstrap();
+if (onlyBytes) {
+  await printBytes();
+  process.exit(0);
+}
 await buildWasm({ only: 'decflow-wasm' });
 if (io) {
   const py = references ? ['--references', process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv())] : [];
@@ -128,11 +141,7 @@ if (references) {
   console.log('|' + rw.map((w) => '-'.repeat(w + 2)).join('|') + '|');
   for (const r of rr) console.log(rl(r));
 }
-if (bytes) {
-  log('bytes: the optimised static build (npm run build), then the built site in headless Chromium');
-  await buildSite({ optimize: true });
-  console.log(await bytesReport());
-}
+if (bytes) await printBytes();
 const checks = native.filter((n) => { const w = wasm.find((x) => x.name === n.name); return w && Math.abs(w.checksum - n.checksum) > 1e-9 * (1 + Math.abs(n.checksum)); });
 if (checks.length) {
   console.error(`checksum mismatch between native and wasm: ${checks.map((c) => c.name).join(', ')}`);

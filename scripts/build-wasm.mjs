@@ -1,5 +1,6 @@
-// Builds the wasm modules: the kernels facade (loads in Workers and Node without the renderer) and
-// the wgpu renderer, twice: WebGPU only and WebGL2 only (docs/building.md#build-renderer). Route
+// Builds the wasm modules: the kernels facade (loads in Workers and Node without the renderer), the
+// Curves lab's module (the curve flows alone, docs/building.md#build-curves) and the wgpu renderer,
+// twice: WebGPU only and WebGL2 only (docs/building.md#build-renderer). Route
 // (docs/building.md#build-route): cargo → wasm-bindgen --target web → (optionally) wasm-opt from the
 // npm binaryen package. `optimize` (npm run build) also switches to the size-oriented cargo profiles;
 // the dev loop keeps `--release`, which rebuilds faster.
@@ -14,6 +15,8 @@ import { ROOT, RUST, cargoTargetDir, log, must } from './lib.mjs';
 // renderer goes for bytes.
 export const WASM_CRATES = [
   { crate: 'decflow-wasm', out: 'web/pkg/kernels', profile: 'wasm-kernels', opt: '-O3', shipArgs: ['--no-default-features'] },
+  // the kernels' profile, so it reuses their compiled crates (one more link, no new profile directory)
+  { crate: 'decflow-wasm-curves', name: 'decflow_curves', out: 'web/pkg/curves', profile: 'wasm-kernels', opt: '-O3' },
   { crate: 'decflow-render', name: 'decflow_render_webgpu', out: 'web/pkg/render-webgpu', features: 'webgpu', profile: 'wasm-size', opt: '-Oz' },
   { crate: 'decflow-render', name: 'decflow_render_webgl2', out: 'web/pkg/render-webgl2', features: 'webgl', profile: 'wasm-size', opt: '-Oz' },
 ];

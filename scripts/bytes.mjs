@@ -9,6 +9,8 @@
 // lab's path alone), `#/surfaces` (WebGPU under the flags), `#/surfaces` with `?backend=webgl2`,
 // `#/surfaces` in a browser whose WebGPU gives no adapter (the automatic WebGL2 fallback), and two
 // course pages through the library in dist/lib/: one `<decflow-curve>` and one `<decflow-surface>`.
+// Each lab row has its target beside it (issue 16, gzip, kB = 1000 bytes: TARGETS) and a table of
+// its files, raw and gzip.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { join, relative, resolve } from 'node:path';
@@ -90,6 +92,9 @@ async function settle(asked, quietMs = 1500) {
   }
 }
 
+/** Gzip targets of the app's lab pages (issue 16): every #/surfaces row (either backend) and #/curves. */
+export const TARGETS = { '#/curves': 350_000, '#/surfaces': 1_200_000 };
+
 const PAGES = [
   { lab: '#/curves', query: '', ready: 'body[data-wasm="loaded"]' },
   { lab: '#/surfaces', query: '', ready: '#surface-viewport[data-ready="true"]', backend: 'WebGPU' },
@@ -121,7 +126,9 @@ async function measurePage(browser, p, dir, asked, url) {
     page: p.label ?? `${p.query}${p.lab}${p.noAdapter ? ' (WebGPU without adapter)' : ''}`,
     backend: backend ?? '',
     expected: p.backend ?? '',
+    target: p.lab ? TARGETS[p.lab] : undefined,
     files: files.map((f) => f.file).sort(),
+    sizes: files.sort((a, b) => b.gzip - a.gzip),
     raw: sum('raw'),
     gzip: sum('gzip'),
   };
@@ -150,15 +157,26 @@ function table(head, rows) {
   return [line(head), '|' + widths.map((w) => '-'.repeat(w + 2)).join('|') + '|', ...rows.map(line)].join('\n');
 }
 
-/** Both tables as text (kB = 1000 bytes). */
+const short = (f) => f.replace(/^(assets|lib\/assets|lib\/chunks|lib)\//, '');
+/** "≤ 350.0 kB: met" / "≤ 350.0 kB: 115.0 kB over", or '' for a page without a target. */
+const verdict = (l) => (l.target === undefined ? '' : `≤ ${kb(l.target)}: ${l.gzip <= l.target ? 'met' : `${kb(l.gzip - l.target)} over`}`);
+
+/** One table per lab page: each file it fetched, raw and gzip, largest first. */
+function perPage(labs) {
+  return labs.flatMap((l) => [`\n${l.page}${l.backend ? ` (${l.backend})` : ''}: ${kb(l.gzip)} gzip, ${kb(l.raw)} raw${l.target ? `; target ${verdict(l)}` : ''}`,
+    table(['file', 'raw', 'gzip'], [...l.sizes.map((f) => [short(f.file), kb(f.raw), kb(f.gzip)]), ['total', kb(l.raw), kb(l.gzip)]])]);
+}
+
+/** The tables as text (kB = 1000 bytes): dist/ per file, each lab page's total against its target, each page per file. */
 export async function bytesReport(dir = DIST) {
   const files = fileSizes(dir);
   const labs = await labSizes(dir);
   const out = ['\nbytes of dist/ (JS and wasm, gzip -9):',
     table(['file', 'raw', 'gzip'], files.map((f) => [f.file, kb(f.raw), kb(f.gzip)])),
-    '\nbytes per lab (measured: the JS and wasm the built site fetched in headless Chromium, each URL once):',
-    table(['page', 'backend', 'raw', 'gzip', 'files'], labs.map((l) => [l.page, l.backend, kb(l.raw), kb(l.gzip),
-      l.files.map((f) => f.replace(/^(assets|lib\/assets|lib\/chunks|lib)\//, '')).join(' ')]))];
+    '\nbytes per lab (measured: the JS and wasm the built site fetched in headless Chromium, each URL once; targets gzip, issue 16):',
+    table(['page', 'backend', 'raw', 'gzip', 'target (gzip)', 'files'], labs.map((l) => [l.page, l.backend, kb(l.raw), kb(l.gzip), verdict(l),
+      l.files.map(short).join(' ')])),
+    '\nbytes per lab, per file:', ...perPage(labs)];
   const wrong = labs.filter((l) => l.expected && l.backend !== l.expected);
   if (wrong.length) out.push(`warning: backend differs from the expected one for ${wrong.map((l) => l.page).join(', ')}`);
   return out.join('\n');

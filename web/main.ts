@@ -1,9 +1,11 @@
-// The app: one kernels instance, the shell (tabs, routes, status) over the labs of the registry.
+// The app: the shell (tabs, routes, status) over the labs of the registry, and the kernels wasm each
+// lab names, loaded when a lab that needs it is first created: the Curves lab's small module
+// (./wasm/curve-kernels) or the full kernels (./wasm/kernels), each once per page.
 import './styles.css';
+import type { KernelsLoaders } from './app/lab';
 import { startShell } from './app/shell';
 import { renderStatus, type StatusState } from './app/status';
 import { LABS } from './labs/registry';
-import { loadKernels } from './wasm/kernels';
 
 declare const __APP_VERSION__: string;
 
@@ -12,12 +14,16 @@ const status: StatusState = { version: __APP_VERSION__ };
 
 async function boot() {
   renderStatus(statusEl, status);
-  const kernels = loadKernels().then((k) => {
+  const loaded = <K extends { kernelsVersion(): string }>(k: K): K => {
     status.kernels = k.kernelsVersion();
     document.body.dataset.wasm = 'loaded';
     renderStatus(statusEl, status);
     return k;
-  });
+  };
+  const kernels: KernelsLoaders = {
+    all: () => import('./wasm/kernels').then((m) => m.loadKernels()).then(loaded),
+    curves: () => import('./wasm/curve-kernels').then((m) => m.loadCurveKernels()).then(loaded),
+  };
   await startShell(LABS, kernels, status, statusEl).ready;
 }
 

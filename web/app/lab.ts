@@ -9,6 +9,7 @@
 // in a link) and the wiring (lab.ts). Labs never touch location.hash: they start from the
 // parameters the shell gives them and report every state change through `onState`; the shell
 // owns the hash.
+import type { CurveKernels } from '../wasm/curve-kernels';
 import type { Kernels } from '../wasm/kernels';
 
 /** One panel of a lab, explained in a sentence, with the part of the seed survey ([Seed] in
@@ -42,9 +43,10 @@ export interface GpuReport {
   error?: string;
 }
 
-/** What the shell gives a lab when it creates it. */
-export interface LabContext {
-  kernels: Kernels;
+/** What the shell gives a lab when it creates it: `kernels` is the module the lab names
+ *  (`LabModule`: the full kernels; `CurvesLabModule`: the curves-only module). */
+export interface LabContext<K = Kernels> {
+  kernels: K;
   /** The starting state in the lab's URL vocabulary (the link's parameters when the page opened
    *  on this lab, else empty: the lab's defaults). */
   params: URLSearchParams;
@@ -76,14 +78,36 @@ export interface LabInstance {
   dispose(): void;
 }
 
-/** A lab module: what the registry lists. */
-export interface LabModule {
+/** What every lab module has, whichever kernels it runs on. */
+interface LabModuleBase {
   /** The route (`#/<id>`), the tab's and section's DOM ids (`tab-<id>`, `lab-<id>`). */
   id: string;
   /** The tab's label. */
   title: string;
   /** The Embed button: its DOM id and the HTML snippet for a state in the URL vocabulary. */
   embed?: { id: string; snippet(params: URLSearchParams, moduleUrl: string): string };
+}
+
+/** A lab module on the full kernels wasm (web/wasm/kernels.ts): what the registry lists. */
+export interface LabModule extends LabModuleBase {
+  kernels?: 'all';
   /** Build the lab into `root` (an empty section). May load the lab's code first. */
   create(root: HTMLElement, ctx: LabContext): Promise<LabInstance>;
+}
+
+/** A lab module that needs only the curve flows: the shell loads the small curves wasm for it
+ *  (web/wasm/curve-kernels.ts, docs/building.md#build-curves), not the full kernels. */
+export interface CurvesLabModule extends LabModuleBase {
+  kernels: 'curves';
+  /** Build the lab into `root` (an empty section). May load the lab's code first. */
+  create(root: HTMLElement, ctx: LabContext<CurveKernels>): Promise<LabInstance>;
+}
+
+/** Any lab of the registry. */
+export type AnyLabModule = LabModule | CurvesLabModule;
+
+/** How the shell loads each kernels module (once per page; main.ts also reports it in the status line). */
+export interface KernelsLoaders {
+  all(): Promise<Kernels>;
+  curves(): Promise<CurveKernels>;
 }

@@ -1,10 +1,9 @@
 // The app shell: one tab and one section per lab of the registry, hash routing, the hash written
 // from each lab's state, keyboard shortcuts dispatched to the lab on screen, the status line.
 // Everything lab-specific comes through the Lab contract (./lab.ts).
-import type { Kernels } from '../wasm/kernels';
 import { embedButton, libraryUrl } from '../widgets/embed-dialog';
 import { HelpOverlay } from './help-overlay';
-import type { GpuReport, LabInstance, LabModule } from './lab';
+import type { AnyLabModule, GpuReport, KernelsLoaders, LabInstance } from './lab';
 import { formatHash, parseHash, type LabName } from './router';
 import { renderStatus, type StatusState } from './status';
 
@@ -22,7 +21,7 @@ export interface Shell {
   current(): LabName;
 }
 
-function tab(lab: LabModule): HTMLAnchorElement {
+function tab(lab: AnyLabModule): HTMLAnchorElement {
   const a = document.createElement('a');
   a.setAttribute('role', 'tab');
   a.href = `#/${lab.id}`;
@@ -32,7 +31,7 @@ function tab(lab: LabModule): HTMLAnchorElement {
   return a;
 }
 
-function section(lab: LabModule): HTMLElement {
+function section(lab: AnyLabModule): HTMLElement {
   const s = document.createElement('section');
   s.id = `lab-${lab.id}`;
   s.className = 'lab';
@@ -64,8 +63,8 @@ class AppShell {
   shown: LabName;
 
   constructor(
-    private readonly labs: readonly LabModule[],
-    private readonly kernelsLoaded: Promise<Kernels>,
+    private readonly labs: readonly AnyLabModule[],
+    private readonly kernels: KernelsLoaders,
     private readonly status: StatusState,
     private readonly statusEl: HTMLElement,
   ) {
@@ -150,7 +149,7 @@ class AppShell {
   create(id: LabName): Promise<void> {
     let p = this.creating.get(id);
     if (!p) {
-      p = this.kernelsLoaded.then((kernels) => this.instantiate(id, kernels));
+      p = this.instantiate(id);
       // a lab that failed to start is tried again when it is next shown
       p.catch(() => this.creating.delete(id));
       this.creating.set(id, p);
@@ -158,13 +157,18 @@ class AppShell {
     return p;
   }
 
-  /** Build lab `id` into its section with the kernels, then route to it if it is on screen. */
-  private async instantiate(id: LabName, kernels: Kernels): Promise<void> {
+  /** Build lab `id` into its section with the kernels it names (the full module, or the curves
+   *  module for a `CurvesLabModule`), then route to it if it is on screen. */
+  private async instantiate(id: LabName): Promise<void> {
     const lab = this.labs.find((l) => l.id === id)!;
     const link = parseHash(location.hash, this.ids);
     const params = link.lab === id ? link.params : new URLSearchParams();
     const toolbar = lab.embed ? [embedButton(lab.embed.id, () => lab.embed!.snippet(this.running.get(lab.id)!.params(), libraryUrl()))] : [];
-    const instance = await lab.create(this.roots.get(id)!, { kernels, params, onState: this.onState(id), reportGpu: this.reportGpu, toolbar });
+    const ctx = { params, onState: this.onState(id), reportGpu: this.reportGpu, toolbar };
+    const root = this.roots.get(id)!;
+    const instance = lab.kernels === 'curves'
+      ? await lab.create(root, { ...ctx, kernels: await this.kernels.curves() })
+      : await lab.create(root, { ...ctx, kernels: await this.kernels.all() });
     this.running.set(id, instance);
     this.lastPlaying.set(id, instance.playing);
     this.createdWith.set(id, params.toString());
@@ -187,9 +191,9 @@ function onKey(e: KeyboardEvent, shell: AppShell, help: () => void): void {
 }
 
 /** Build the tabs and sections of `labs` at once; a lab is created (its code loaded) when it is
- *  first shown, once the kernels are loaded. */
-export function startShell(labs: readonly LabModule[], kernelsLoaded: Promise<Kernels>, status: StatusState, statusEl: HTMLElement): Shell {
-  const shell = new AppShell(labs, kernelsLoaded, status, statusEl);
+ *  first shown, once the kernels it names are loaded (`kernels`: each module loaded once). */
+export function startShell(labs: readonly AnyLabModule[], kernels: KernelsLoaders, status: StatusState, statusEl: HTMLElement): Shell {
+  const shell = new AppShell(labs, kernels, status, statusEl);
   shell.show(shell.shown);
   const ready = shell.create(shell.shown);
   window.addEventListener('hashchange', shell.route);
@@ -200,7 +204,7 @@ export function startShell(labs: readonly LabModule[], kernelsLoaded: Promise<Ke
 
 /** The "?" overlay for the lab on screen, and the header's ? button that opens it; returns the
  *  function that opens it. */
-function helpOverlay(labs: readonly LabModule[], running: ReadonlyMap<LabName, LabInstance>, shown: () => LabName): () => void {
+function helpOverlay(labs: readonly AnyLabModule[], running: ReadonlyMap<LabName, LabInstance>, shown: () => LabName): () => void {
   const docs = document.querySelector<HTMLAnchorElement>('header a.docs-link');
   const overlay = new HelpOverlay(docs?.href ?? new URL('docs/index.html', location.href).href);
   const open = () => {

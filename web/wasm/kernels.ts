@@ -4,6 +4,7 @@
 // each flow worker (kernelsModule), which instantiates it without fetching or compiling.
 import init, * as k from '../pkg/kernels/decflow_wasm.js';
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
+import { guardWith } from './guard';
 import { compileWasm, initWasmModule } from './load';
 import type { ErrorCodeName } from '../generated/choices';
 
@@ -56,15 +57,7 @@ export function isKernelError(e: unknown): e is KernelError {
   return e instanceof Error && typeof (e as Partial<KernelError>).code === 'string';
 }
 
-/** Run a kernel call; a trap (Rust panic) becomes an Error carrying the panic message. */
+/** Run a kernel call; a trap (Rust panic) becomes an Error carrying the panic message (./guard). */
 export function guard<T>(what: string, f: () => T): T {
-  try {
-    return f();
-  } catch (e) {
-    if (e instanceof WebAssembly.RuntimeError) {
-      const msg = k.takeLastPanic() ?? e.message;
-      throw new Error(`${what} failed inside the kernels: ${msg}`);
-    }
-    throw e;
-  }
+  return guardWith(k, what, f);
 }

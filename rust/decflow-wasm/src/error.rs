@@ -1,27 +1,8 @@
-//! Errors across the boundary: a JS `Error` whose `message` is the kernel's message, with the
-//! kernel's stable `code` (`error.code`, e.g. `"has-boundary"`) and `retrySmallerStep` (true where
-//! halving the step is the fix).
+//! Errors across the boundary: the JS `Error` of a kernel error lives in `decflow_wasm_base::error`
+//! (shared with the Curves lab's module); here the helpers of the mesh facade.
 
-use decflow_kernels::core::{Coded, KernelError};
+pub(crate) use decflow_wasm_base::error::{coded, invalid, js_error};
 use wasm_bindgen::prelude::*;
-
-/// `e` as a JS `Error` with `code` and `retrySmallerStep`.
-pub(crate) fn js_error(e: &KernelError) -> JsValue {
-    let err = js_sys::Error::new(&e.message);
-    let _ = js_sys::Reflect::set(&err, &"code".into(), &e.code.name().into());
-    let _ = js_sys::Reflect::set(&err, &"retrySmallerStep".into(), &e.retry_smaller_step.into());
-    err.into()
-}
-
-/// Any coded error as a JS `Error` ([`js_error`]).
-pub(crate) fn coded(e: impl Coded) -> JsValue {
-    js_error(&e.kernel_error())
-}
-
-/// A bad argument (`invalid-option`).
-pub(crate) fn invalid(message: impl Into<String>) -> JsValue {
-    js_error(&KernelError::new(decflow_kernels::core::ErrorCode::InvalidOption, message))
-}
 
 /// Positions and triangles.
 pub(crate) type Triples = (Vec<[f64; 3]>, Vec<[u32; 3]>);

@@ -1,7 +1,7 @@
 // Curves lab: draw a closed curve (or pick a preset) and watch the positions flow and the two
 // isometric flows side by side, in step. Wiring only: state in ./state, one concept per module.
 import type { HelpEntry, LabInstance, Shortcut } from '../../app/lab';
-import type { Kernels } from '../../wasm/kernels';
+import type { CurveKernels } from '../../wasm/curve-kernels';
 import { Controls } from './controls';
 import './curves.css';
 import { curvesJson, curvesSvg, download } from './export';
@@ -72,7 +72,7 @@ class CurvesLabView {
   private ready = false;
   private disposed = false;
 
-  constructor(private readonly root: HTMLElement, private readonly kernels: Kernels, private readonly opts: CurvesLabOptions) {
+  constructor(private readonly root: HTMLElement, private readonly kernels: CurveKernels, private readonly opts: CurvesLabOptions) {
     this.head();
     this.controls = this.makeControls();
     this.message = make('p', 'curve-message');
@@ -297,7 +297,7 @@ class CurvesLabView {
 }
 
 /** Build the Curves lab into `root` (see CurvesLabOptions). */
-export function createCurvesLab(root: HTMLElement, kernels: Kernels, opts: CurvesLabOptions = {}): CurvesLab {
+export function createCurvesLab(root: HTMLElement, kernels: CurveKernels, opts: CurvesLabOptions = {}): CurvesLab {
   const lab = new CurvesLabView(root, kernels, opts);
   const shortcuts: Shortcut[] = [
     { key: ' ', label: 'play / pause', run: () => lab.togglePlay() },

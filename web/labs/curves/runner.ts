@@ -6,14 +6,14 @@
 // a τ_max computed once goes stale within a few steps on noisy curves; the runner re-estimates it
 // (kernels' tauMax, a power iteration) periodically and whenever the shortest edge has shrunk by
 // 20 %, and in between scales the estimate by (h_min/h_min at the estimate)³.
-import type { Kernels } from '../../wasm/kernels';
-import { guard } from '../../wasm/kernels';
+import type { CurveKernels } from '../../wasm/curve-kernels';
+import { guardWith } from '../../wasm/guard';
 import { minEdgeLength } from './geometry';
 import { History } from './history';
 import type { FlowName } from './settings';
 
-type CurveKernels = Pick<Kernels, 'CurveFlow'>;
-type Flow = InstanceType<Kernels['CurveFlow']>;
+type FlowKernels = Pick<CurveKernels, 'CurveFlow' | 'takeLastPanic'>;
+type Flow = InstanceType<CurveKernels['CurveFlow']>;
 
 export interface Report {
   step: number;
@@ -45,15 +45,20 @@ export class FlowRunner {
   private points?: Float64Array;
   private est = { tauMax: 0, hMin: 0, atStep: -Infinity };
 
-  constructor(k: CurveKernels, readonly name: FlowName, readonly initial: Float64Array) {
-    this.flow = guard('starting the flow', () => new k.CurveFlow(initial, JSON.stringify({ flow: name })));
+  constructor(private readonly k: FlowKernels, readonly name: FlowName, readonly initial: Float64Array) {
+    this.flow = this.guard('starting the flow', () => new k.CurveFlow(initial, JSON.stringify({ flow: name })));
     this.report = toReport(this.flow.report());
     this.history.push(0, this.report, true);
   }
 
+  /** A call into the kernels; a panic becomes an Error with its message (web/wasm/guard.ts). */
+  private guard<T>(what: string, f: () => T): T {
+    return guardWith(this.k, what, f);
+  }
+
   /** The current points (cached until the next step). */
   current(): Float64Array {
-    this.points ??= guard('reading the curve', () => this.flow.points());
+    this.points ??= this.guard('reading the curve', () => this.flow.points());
     return this.points;
   }
 
@@ -63,7 +68,7 @@ export class FlowRunner {
     const h = minEdgeLength(this.current());
     const e = this.est;
     if (this.report.step - e.atStep >= REESTIMATE_EVERY || h < REESTIMATE_SHRINK * e.hMin) {
-      e.tauMax = guard('estimating the stable step', () => this.flow.tauMax());
+      e.tauMax = this.guard('estimating the stable step', () => this.flow.tauMax());
       e.hMin = h;
       e.atStep = this.report.step;
     }
@@ -81,7 +86,7 @@ export class FlowRunner {
     while (done < count && this.error === undefined) {
       const tau = this.rawTau(setting);
       try {
-        const r = guard('a flow step', () => this.flow.step(tau));
+        const r = this.guard('a flow step', () => this.flow.step(tau));
         this.tau = tau;
         this.points = undefined;
         this.report = toReport(r);

@@ -1,7 +1,7 @@
 // Turning a curve source (preset or drawn shape) into the n points the flows start from, through the
 // kernels; every failure becomes an Error with a message fit for the page.
-import type { Kernels } from '../../wasm/kernels';
-import { guard } from '../../wasm/kernels';
+import type { CurveKernels } from '../../wasm/curve-kernels';
+import { guardWith } from '../../wasm/guard';
 import { quantize } from './codec';
 import { thinness } from './geometry';
 import type { CurveSource } from './settings';
@@ -13,7 +13,7 @@ export const SKETCH_REL_TOL = 1e-3;
 /** Below this thinness (see geometry.thinness) a shape counts as a straight line. */
 export const MIN_THINNESS = 0.03;
 
-type CurveKernels = Pick<Kernels, 'curvePreset' | 'curveFromSketch'>;
+type SourceKernels = Pick<CurveKernels, 'curvePreset' | 'curveFromSketch' | 'takeLastPanic'>;
 
 function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
@@ -23,10 +23,10 @@ function message(e: unknown): string {
  * A raw stroke (lab coordinates) → the shape stored in the URL: resampled, quantised, checked.
  * Throws a readable Error for degenerate strokes.
  */
-export function shapeFromStroke(k: CurveKernels, stroke: Float64Array): Float64Array {
+export function shapeFromStroke(k: SourceKernels, stroke: Float64Array): Float64Array {
   let shape: Float64Array;
   try {
-    shape = quantize(guard('resampling the stroke', () => k.curveFromSketch(stroke, SHAPE_POINTS, SKETCH_REL_TOL)));
+    shape = quantize(guardWith(k, 'resampling the stroke', () => k.curveFromSketch(stroke, SHAPE_POINTS, SKETCH_REL_TOL)));
   } catch (e) {
     throw new Error(`This stroke is not a usable closed curve: ${message(e)}.`);
   }
@@ -44,11 +44,11 @@ function checkShape(shape: Float64Array): void {
 }
 
 /** The n starting points of a source. Throws a readable Error. */
-export function curvePoints(k: CurveKernels, source: CurveSource, n: number): Float64Array {
+export function curvePoints(k: SourceKernels, source: CurveSource, n: number): Float64Array {
   try {
-    if (source.kind === 'preset') return guard('preset', () => k.curvePreset(source.name, n));
+    if (source.kind === 'preset') return guardWith(k, 'preset', () => k.curvePreset(source.name, n));
     checkShape(source.shape);
-    return guard('resampling', () => k.curveFromSketch(source.shape, n, SKETCH_REL_TOL));
+    return guardWith(k, 'resampling', () => k.curveFromSketch(source.shape, n, SKETCH_REL_TOL));
   } catch (e) {
     const what = source.kind === 'preset' ? `the preset '${source.name}'` : 'the drawn curve';
     throw new Error(`Could not make ${what} with ${n} points: ${message(e)}`);

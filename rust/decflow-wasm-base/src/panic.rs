@@ -1,11 +1,15 @@
 //! Panic capture: the message of the last panic, kept for the JS side to read after the trap.
+//!
+//! The hook runs before the panic ends: the wasm builds use `panic = "abort"` (docs/building.md#build-renderer),
+//! so the panic traps (`unreachable`) right after the hook has stored its message, and nothing
+//! here relies on unwinding. Each cdylib installs the hook from its `#[wasm_bindgen(start)]`.
 
 use std::sync::Mutex;
 use wasm_bindgen::prelude::*;
 
 static LAST_PANIC: Mutex<Option<String>> = Mutex::new(None);
 
-#[wasm_bindgen(start)]
+/// Record every panic's message and location in [`take_last_panic`]'s slot.
 pub fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         let msg = match info.payload().downcast_ref::<&str>() {
