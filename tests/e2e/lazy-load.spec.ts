@@ -1,5 +1,6 @@
-// What each tab downloads (issue 13 item 9): the Curves tab needs neither the renderer nor the
-// Surfaces lab's flow workers; the kernels wasm is fetched (and compiled) once per page, and each
+// What each tab downloads (issue 13 item 9, issue 16 "Bytes"): the Curves tab needs neither the
+// renderer, the Surfaces lab's flow workers nor the full kernels (it runs on the curves-only wasm,
+// docs/building.md#build-curves); the kernels wasm is fetched (and compiled) once per page, and each
 // flow worker gets the page's compiled module instead of fetching its own copy.
 import { expect, test, type BrowserContext, type Page } from '@playwright/test';
 
@@ -21,9 +22,10 @@ async function settle(urls: string[], quietMs = 1500) {
 
 const RENDERER = /decflow_render/;
 const KERNELS_WASM = /decflow_wasm_bg[^/]*\.wasm(\?|$)/;
+const CURVES_WASM = /decflow_curves_bg[^/]*\.wasm(\?|$)/;
 const WORKER = /worker/i;
 
-test('#/curves downloads neither the renderer nor a flow worker, and starts no worker', async ({ page, context }) => {
+test('#/curves downloads the curves wasm alone: not the full kernels, the renderer or a flow worker, and starts no worker', async ({ page, context }) => {
   const urls = recordRequests(context);
   const workers: string[] = [];
   page.on('worker', (w) => workers.push(w.url()));
@@ -34,7 +36,8 @@ test('#/curves downloads neither the renderer nor a flow worker, and starts no w
   expect(urls.filter((u) => RENDERER.test(u)), 'renderer modules requested on #/curves').toEqual([]);
   expect(urls.filter((u) => WORKER.test(u)), 'worker scripts requested on #/curves').toEqual([]);
   expect(workers, 'workers started on #/curves').toEqual([]);
-  expect(urls.filter((u) => KERNELS_WASM.test(u))).toHaveLength(1);
+  expect(urls.filter((u) => KERNELS_WASM.test(u)), 'full kernels wasm requested on #/curves').toEqual([]);
+  expect(urls.filter((u) => CURVES_WASM.test(u))).toHaveLength(1);
 });
 
 async function surfacesReady(page: Page, panels: number) {
@@ -64,6 +67,7 @@ test('switching from Curves to Surfaces loads the Surfaces lab then, and it flow
   await expect(page.locator('body')).toHaveAttribute('data-wasm', 'loaded');
   await settle(urls);
   expect(urls.filter((u) => RENDERER.test(u))).toEqual([]);
+  expect(urls.filter((u) => KERNELS_WASM.test(u))).toEqual([]);
   await page.click('#tab-surfaces');
   await surfacesReady(page, 3);
   await page.click('#surface-step');
