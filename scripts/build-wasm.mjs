@@ -14,39 +14,46 @@ import { ROOT, RUST, cargoTargetDir, log, must } from './lib.mjs';
 // product, and -Oz costs it: docs/building.md#build-renderer) and leave out the bench cases, the
 // renderer goes for bytes.
 export const WASM_CRATES = [
-  { crate: 'decflow-wasm', out: 'web/pkg/kernels', profile: 'wasm-kernels', opt: '-O3', shipArgs: ['--no-default-features'] },
-  // the kernels' profile, so it reuses their compiled crates (one more link, no new profile directory)
-  { crate: 'decflow-wasm-curves', name: 'decflow_curves', out: 'web/pkg/curves', profile: 'wasm-kernels', opt: '-O3' },
+  // `with`: the Curves lab's module (docs/building.md#build-curves), built in the same cargo run so
+  // that its dependencies are the kernels' own (same profile and features): one more link, not a
+  // second build of faer and the kernels.
+  { crate: 'decflow-wasm', out: 'web/pkg/kernels', profile: 'wasm-kernels', opt: '-O3', shipArgs: ['--no-default-features'],
+    with: { crate: 'decflow-wasm-curves', name: 'decflow_curves', out: 'web/pkg/curves' } },
   { crate: 'decflow-render', name: 'decflow_render_webgpu', out: 'web/pkg/render-webgpu', features: 'webgpu', profile: 'wasm-size', opt: '-Oz' },
   { crate: 'decflow-render', name: 'decflow_render_webgl2', out: 'web/pkg/render-webgl2', features: 'webgl', profile: 'wasm-size', opt: '-Oz' },
 ];
 const WASM_FEATURES = ['--enable-simd', '--enable-bulk-memory', '--enable-nontrapping-float-to-int', '--enable-sign-ext',
   '--enable-mutable-globals', '--enable-reference-types', '--enable-multivalue'];
 
+/** wasm-bindgen (and, when optimising, wasm-opt) for module `c` of the cargo run of `profile`. */
+async function bindgen(c, profile, optimize) {
+  const lib = c.crate.replace(/-/g, '_');
+  const name = c.name ?? lib;
+  const wasm = join(cargoTargetDir(), 'wasm32-unknown-unknown', profile, `${lib}.wasm`);
+  const out = join(ROOT, c.out);
+  mkdirSync(out, { recursive: true });
+  await must('wasm-bindgen', ['--target', 'web', '--out-dir', out, '--out-name', name, wasm]);
+  if (!optimize) return;
+  const bin = join(ROOT, 'node_modules', '.bin', 'wasm-opt');
+  if (!existsSync(bin)) throw new Error('wasm-opt missing: run npm install (package binaryen)');
+  const file = join(out, `${name}_bg.wasm`);
+  log(`wasm-opt ${c.opt} ${c.out}`);
+  await must(bin, [c.opt, ...WASM_FEATURES, file, '-o', file]);
+}
+
 /** @param {{optimize?: boolean, only?: string}} opts */
 export async function buildWasm(opts = {}) {
   const crates = WASM_CRATES.filter((c) => !opts.only || c.crate === opts.only);
   for (const c of crates) {
-    // One cargo run per module: the renderer's two builds differ in features and share an output file.
+    // One cargo run per module (and its `with`): the renderer's two builds differ in features and share an output file.
     const profile = opts.optimize ? c.profile : 'release';
     const args = ['build', '--target', 'wasm32-unknown-unknown', '--profile', profile, '-p', c.crate];
+    if (c.with) args.push('-p', c.with.crate);
     if (c.features) args.push('--no-default-features', '--features', c.features);
     if (opts.optimize && c.shipArgs) args.push(...c.shipArgs);
     log(`cargo ${args.join(' ')}`);
     await must('cargo', args, { cwd: RUST });
-    const lib = c.crate.replace(/-/g, '_');
-    const name = c.name ?? lib;
-    const wasm = join(cargoTargetDir(), 'wasm32-unknown-unknown', profile, `${lib}.wasm`);
-    const out = join(ROOT, c.out);
-    mkdirSync(out, { recursive: true });
-    await must('wasm-bindgen', ['--target', 'web', '--out-dir', out, '--out-name', name, wasm]);
-    if (opts.optimize) {
-      const bin = join(ROOT, 'node_modules', '.bin', 'wasm-opt');
-      if (!existsSync(bin)) throw new Error('wasm-opt missing: run npm install (package binaryen)');
-      const file = join(out, `${name}_bg.wasm`);
-      log(`wasm-opt ${c.opt} ${c.out}`);
-      await must(bin, [c.opt, ...WASM_FEATURES, file, '-o', file]);
-    }
+    for (const m of c.with ? [c, { ...c, ...c.with }] : [c]) await bindgen(m, profile, opts.optimize);
   }
   // the kernels' named choices as a TS module (web/generated/choices.ts)
   if (crates.some((c) => c.crate === 'decflow-wasm')) await writeChoices();

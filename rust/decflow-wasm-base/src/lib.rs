@@ -2,17 +2,18 @@
 //! (`decflow-wasm`) and the Curves lab's small module (`decflow-wasm-curves`,
 //! docs/building.md#build-curves): [`CurveFlow`] over the curves' `CurveStepper`, the curve presets
 //! and sketch clean-up, the panic capture ([`take_last_panic`]), the kernels' version, and the JS
-//! `Error` of a kernel error ([`error`]). A Rust panic cannot unwind on wasm32, so a panic hook
+//! `Error` of a kernel error ([`js_error`], [`coded`], [`invalid`]). A Rust panic cannot unwind on wasm32, so a panic hook
 //! records its message; the JS wrapper (`web/wasm/kernels.ts`, `web/wasm/curve-kernels.ts`,
 //! `cli/wasm.mjs`) reads it with `takeLastPanic()`.
 
 #![allow(clippy::manual_is_multiple_of)] // is_multiple_of needs Rust 1.87, the workspace allows 1.85
 
 mod curves;
-pub mod error;
+mod error;
 mod panic;
 
 pub use curves::*;
+pub use error::{coded, invalid, js_error};
 pub use panic::*;
 
 use wasm_bindgen::prelude::*;

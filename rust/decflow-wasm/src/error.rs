@@ -1,7 +1,8 @@
-//! Errors across the boundary: the JS `Error` of a kernel error lives in `decflow_wasm_base::error`
-//! (shared with the Curves lab's module); here the helpers of the mesh facade.
+//! Errors across the boundary: the JS `Error` of a kernel error (with its `code` and
+//! `retrySmallerStep`) is `decflow_wasm_base`'s, shared with the Curves lab's module; here the
+//! helpers of the mesh facade.
 
-pub(crate) use decflow_wasm_base::error::{coded, invalid, js_error};
+pub(crate) use decflow_wasm_base::{coded, invalid, js_error};
 use wasm_bindgen::prelude::*;
 
 /// Positions and triangles.
