@@ -22,12 +22,12 @@ mod surface;
 
 #[cfg(feature = "bench")]
 pub use bench::*;
-#[cfg(not(feature = "bench"))]
-pub use no_bench::*;
-pub use decflow_wasm_base::*;
 pub use dec::*;
 pub use dec_lab::*;
+pub use decflow_wasm_base::*;
 pub use mesh::*;
+#[cfg(not(feature = "bench"))]
+pub use no_bench::*;
 pub use surface::*;
 
 use wasm_bindgen::prelude::*;
