@@ -27,6 +27,7 @@ const COMMANDS = {
   cycles: [() => 'Betti numbers over ℚ and ℤ₂ and homology generators (H1, H2) of a mesh or complex', './commands/cycles.mjs'],
   hodge: [() => 'Hodge decomposition of a 1-form on a closed surface (exact, coexact, harmonic)', './commands/hodge.mjs'],
   poisson: [() => 'solve the Poisson problem Δφ = ρ − ρ̄ on a surface', './commands/poisson.mjs'],
+  preset: [(k) => `the Surfaces lab's named experiments${list(k, 'surface_preset')}: what each expands to, its link and commands`, './commands/preset.mjs'],
 };
 
 function usage(k) {

@@ -230,13 +230,26 @@ test('the Embed snippet of the Surfaces lab reproduces the view in a fresh page'
   await fresh.close();
 });
 
-test('the example course page shows its three figures; the docs are built with the site', async ({ page }) => {
+test('the example course page shows its figures (the seed\'s Figures 2 and 3 as presets among them); the docs are built with the site', async ({ page }) => {
   await page.goto('/course/notes/decflow/examples/course.html');
   for (const id of ['fig-positions', 'fig-isometric', 'fig-surface']) await ready(page.locator(`#${id}`));
   await expect.poll(() => curveStep(page.locator('#fig-positions'), 'positions')).toBeGreaterThan(10);
   await expect(page.locator('#fig-isometric .curve-plots').first()).toBeVisible();
   await page.locator('#fig-surface').scrollIntoViewIfNeeded();
   expect(pixelStats(await (await surfaceCanvas(page.locator('#fig-surface'))).screenshot()).covered).toBeGreaterThan(0.05);
+  // the seed's Figures 2 and 3 as presets: two conformal panels with a checkerboard, and the race
+  const fig2 = page.locator('#fig-conformal');
+  await fig2.scrollIntoViewIfNeeded();
+  await ready(fig2);
+  await expect(fig2.locator('.flow-panel')).toHaveCount(2);
+  await expect(fig2.locator('.flow-panel').nth(1)).toHaveAttribute('data-variant', 'conformal-no-handles');
+  await expect((await surfaceCanvas(fig2))).toHaveAttribute('data-shading', 'checker');
+  const fig3 = page.locator('#fig-race');
+  await fig3.scrollIntoViewIfNeeded();
+  await ready(fig3);
+  await expect(fig3.locator('.flow-panel')).toHaveCount(3);
+  await surfaceCanvas(fig3);
+  await expect(fig3.locator('.race-status').first()).toHaveAttribute('data-race', /running|done|stopped/);
   for (const [doc, heading] of [['index', 'Getting started'], ['embedding', 'Embedding figures'], ['api', 'JS API'], ['flows', 'The flows'], ['conventions', 'decflow conventions']]) {
     await page.goto(`/course/notes/decflow/docs/${doc}.html`);
     await expect(page.locator('h1')).toContainText(heading);

@@ -68,6 +68,10 @@ describe('attribute parsing', () => {
     expect(surfaceConfig(attrs({ src: 'torus' }), EXAMPLES).params.get('mesh')).toBe('torus');
     expect(surfaceConfig(attrs({ example: 'noisy-sphere', src: 'x.obj' }), EXAMPLES).src).toBeUndefined();
   });
+  it('passes a preset and the race budget to the lab, the other attributes on top', () => {
+    expect(Object.fromEntries(surfaceConfig(attrs({ preset: 'figure-2', autoplay: '' }), EXAMPLES).params)).toEqual({ preset: 'figure-2', play: '1' });
+    expect(Object.fromEntries(surfaceConfig(attrs({ preset: ' figure-3 ', race: '5', colormap: 'none' }), EXAMPLES).params)).toEqual({ preset: 'figure-3', race: '5', color: 'none' });
+  });
 });
 
 describe('the Embed snippet', () => {
@@ -90,7 +94,7 @@ describe('the Embed snippet', () => {
       const back = curveConfig(parseSnippet(curveSnippet(p, { moduleUrl })));
       expect(Object.fromEntries(back.params), q).toEqual(Object.fromEntries(p));
     }
-    for (const q of ['mesh=noisy-torus&ops=cotan,umbrella&t=2&color=mean-curvature', 'mesh=torus&ops=cotan&t=1&norm=area&wire=1&play=1']) {
+    for (const q of ['mesh=noisy-torus&ops=cotan,umbrella&t=2&color=mean-curvature', 'mesh=torus&ops=cotan&t=1&norm=area&wire=1&play=1', 'mesh=bumpy-torus&ops=cotan,conformal:conformal-no-handles&t=1&race=3&color=checker']) {
       const p = new URLSearchParams(q);
       const back = surfaceConfig(parseSnippet(surfaceSnippet(p, { moduleUrl })), EXAMPLES);
       expect(Object.fromEntries(back.params), q).toEqual(Object.fromEntries(p));

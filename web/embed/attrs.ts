@@ -7,7 +7,7 @@ import { FLOWS, type FlowName } from '../labs/curves/settings';
 export type AttrReader = (name: string) => string | null;
 
 export const CURVE_ATTRIBUTES = ['preset', 'points', 'n', 'flows', 'step', 'steps-per-frame', 'autoplay', 'loop', 'controls', 'plots'] as const;
-export const SURFACE_ATTRIBUTES = ['src', 'example', 'operators', 'step', 'autoplay', 'colormap', 'normalize', 'wireframe', 'controls', 'plots'] as const;
+export const SURFACE_ATTRIBUTES = ['preset', 'src', 'example', 'operators', 'step', 'race', 'autoplay', 'colormap', 'normalize', 'wireframe', 'controls', 'plots'] as const;
 
 /** A boolean attribute: present and not one of false / off / no / 0. */
 export function flag(v: string | null): boolean {
@@ -95,6 +95,9 @@ export interface SurfaceConfig {
 
 export function surfaceConfig(get: AttrReader, examples: readonly string[]): SurfaceConfig {
   const params = new URLSearchParams();
+  // a named experiment (the lab's `preset`, e.g. figure-2); the other attributes override it
+  const preset = get('preset')?.trim();
+  if (preset) params.set('preset', preset);
   const src = get('src')?.trim();
   const example = get('example')?.trim() || (src && examples.includes(src) ? src : undefined);
   if (example) params.set('mesh', example);
@@ -104,6 +107,8 @@ export function surfaceConfig(get: AttrReader, examples: readonly string[]): Sur
   if (step) params.set('t', step.trim());
   const color = get('colormap');
   if (color) params.set('color', color.trim());
+  const race = get('race');
+  if (race) params.set('race', race.trim());
   const norm = get('normalize');
   if (norm) params.set('norm', norm.trim());
   if (flag(get('wireframe'))) params.set('wire', '1');

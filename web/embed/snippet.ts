@@ -53,11 +53,12 @@ export function curveSnippet(p: URLSearchParams, o: SnippetOptions & { flows?: r
   return `${script(o.moduleUrl)}\n${element('decflow-curve', a, o.moduleUrl)}`;
 }
 
-/** `<decflow-surface>` from the Surfaces lab's URL parameters (mesh, ops, t, color, norm, wire, play). */
+/** `<decflow-surface>` from the Surfaces lab's URL parameters (mesh, ops, t, race, color, norm, wire, play). */
 export function surfaceSnippet(p: URLSearchParams, o: SnippetOptions): string {
   const a: [string, string | true][] = [['example', p.get('mesh') ?? 'noisy-sphere']];
   if (p.has('ops')) a.push(['operators', p.get('ops')!]);
   if (p.has('t')) a.push(['step', p.get('t')!]);
+  if (p.has('race')) a.push(['race', p.get('race')!]);
   if (p.has('color')) a.push(['colormap', p.get('color')!]);
   if (p.has('norm')) a.push(['normalize', p.get('norm')!]);
   if (p.get('wire') === '1') a.push(['wireframe', true]);

@@ -1,6 +1,6 @@
-// <decflow-surface>: the Surfaces lab as a figure. Attributes (see docs/embedding.md): src (an OBJ,
-// same origin) | example, operators, step, autoplay, colormap, normalize, wireframe, controls,
-// plots. The lab (and with it the renderer wasm) is imported on first use.
+// <decflow-surface>: the Surfaces lab as a figure. Attributes (see docs/embedding.md): preset (a
+// named experiment: figure-2, figure-3, …), src (an OBJ, same origin) | example, operators, step,
+// race, autoplay, colormap, normalize, wireframe, controls, plots. The lab (and with it the renderer wasm) is imported on first use.
 import { EXAMPLES } from '../labs/surfaces/examples';
 import { loadKernels } from '../wasm/kernels';
 import { importError } from '../wasm/load';

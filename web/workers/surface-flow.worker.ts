@@ -9,7 +9,8 @@ import init, { SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 import type { ErrorCodeName } from '../generated/choices';
 import { initWasm, initWasmModule } from '../wasm/load';
-import type { ColorField, FlowReport, FromWorker, ToWorker } from './surface-flow-protocol';
+import { race } from './race-loop';
+import type { ColorField, FlowReport, FromWorker, RaceSummary, ToWorker } from './surface-flow-protocol';
 
 /** The kernels, instantiated from the page's compiled module when the first message brings one
  *  (web/wasm/kernels.ts#kernelsModule), else fetched and compiled here. */
@@ -18,6 +19,8 @@ const start = (module?: WebAssembly.Module) =>
   (ready ??= module ? initWasmModule(init, module, 'the kernels wasm') : initWasm(init, wasmUrl, 'the kernels wasm'));
 let flow: SurfaceFlow | undefined;
 let h2 = 1;
+/** The race entry of the last init (the flow's name in a race summary). */
+let raceEntry = '';
 /** Adaptive runs: the step that worked last (it only ever shrinks; a new init resets it). */
 let kept = Infinity;
 const post = (m: FromWorker, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
@@ -35,7 +38,14 @@ function field(kind: ColorField): Float32Array | undefined {
   return f ? new Float32Array(f) : undefined;
 }
 
-function stepOnce(m: Extract<ToWorker, { type: 'run' }>): FlowReport {
+/** Post one step's report and the positions (and the colour field) to the page. */
+function sendStep(report: FlowReport, colorMap: ColorField): void {
+  const positions = flow!.positions();
+  const f = field(colorMap);
+  post({ type: 'step', report, positions, field: f }, f ? [positions.buffer, f.buffer] : [positions.buffer]);
+}
+
+function stepOnce(m: { step: number; adaptive: boolean }): FlowReport {
   const f = flow!;
   const dt = m.step * f.timeUnit();
   if (!m.adaptive) return JSON.parse(f.step(dt)) as FlowReport;
@@ -51,6 +61,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
     if (m.type === 'init') {
       flow?.free();
       kept = Infinity;
+      raceEntry = m.race ?? m.options.flow;
       flow = new SurfaceFlow(m.positions, m.faces, JSON.stringify(m.options));
       const state = JSON.parse(flow.state()) as FlowReport;
       h2 = state.h2 ?? h2;
@@ -67,12 +78,37 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
           return;
         }
         report.seconds = (performance.now() - t0) / 1000;
-        const positions = flow.positions();
-        const f = field(m.colorMap);
-        post({ type: 'step', report, positions, field: f }, f ? [positions.buffer, f.buffer] : [positions.buffer]);
+        sendStep(report, m.colorMap);
         await new Promise((r) => setTimeout(r, 0));
       }
       post({ type: 'done', steps: m.steps });
+    } else if (m.type === 'race') {
+      if (!flow) throw new Error('no mesh loaded');
+      let lastReport: FlowReport | undefined;
+      const sizes: number[] = [];
+      const end = await race(m.seconds, {
+        step: () => stepOnce(m),
+        now: () => performance.now(),
+        done: (report, seconds, spent) => {
+          lastReport = { ...report, seconds, race_spent: spent };
+          sizes.push(report.step_used ?? m.step);
+          sendStep(lastReport, m.colorMap);
+          return new Promise((r) => setTimeout(r, 0));
+        },
+      });
+      const r = lastReport ?? (JSON.parse(flow.state()) as FlowReport);
+      const summary: RaceSummary = {
+        flow: raceEntry,
+        steps: end.steps,
+        seconds: end.seconds,
+        willmore: r.willmore,
+        volume: r.volume,
+        area: r.area,
+        qc_mean: r.qc_mean,
+        step_sizes: sizes,
+        ...(end.stopped ? { stopped: end.stopped } : {}),
+      };
+      post({ type: 'race-done', summary });
     }
   } catch (e) {
     post(failure(e, 0));

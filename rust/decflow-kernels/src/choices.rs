@@ -1,12 +1,13 @@
 //! Every named choice of the kernels as one JSON document (`choicesJson()` across the wasm
 //! boundary). Each list is `{what, default, choices: [{name, label, description, aliases?, …}]}`
 //! with the metadata of its kind (a Laplacian's `time_unit`, an example's `default_resolution`,
-//! `vertices` and `size`, a surface flow's `adaptive_default`, an error code's
+//! `vertices` and `size`, a surface flow's `adaptive_default`, a surface preset's expansion, an error code's
 //! `retry_smaller_step`). `scripts/build-wasm.mjs` turns it into `web/generated/choices.ts`; the
 //! CLI reads it at run time for its help and its option checks.
 //!
 //! Adding a value to any of these enums adds it here, and so to the CLI, the UI and the TS types.
 
+use crate::presets::SurfacePreset;
 use crate::surface::SurfaceFlowKind;
 use decflow_conformal::{ConstraintSet, EigenMethod};
 use decflow_core::choice::{entries, ChoiceList};
@@ -37,6 +38,7 @@ pub struct Choices {
     pub surface_flow: ChoiceList,
     pub surface_field: ChoiceList,
     pub surface_example: ChoiceList,
+    pub surface_preset: ChoiceList,
     pub curve_flow: ChoiceList,
     pub curve_preset: ChoiceList,
     pub mesh_operator: ChoiceList,
@@ -60,6 +62,7 @@ pub fn choices() -> Choices {
         surface_flow: entries::<SurfaceFlowKind>(),
         surface_field: entries::<SurfaceField>(),
         surface_example: entries::<SurfaceExample>(),
+        surface_preset: entries::<SurfacePreset>(),
         curve_flow: entries::<CurveFlowKind>(),
         curve_preset: entries::<CurvePreset>(),
         mesh_operator: entries::<MeshOperator>(),
@@ -84,7 +87,7 @@ mod tests {
     fn every_list_has_unique_names_and_its_default() {
         let v: serde_json::Value = serde_json::from_str(&choices_json()).unwrap();
         let lists = v.as_object().unwrap();
-        assert_eq!(lists.len(), 18);
+        assert_eq!(lists.len(), 19);
         for (key, list) in lists {
             let names: Vec<&str> =
                 list["choices"].as_array().unwrap().iter().map(|c| c["name"].as_str().unwrap()).collect();

@@ -8,7 +8,8 @@
 //!   menus and the generated TS types all come from it;
 //! * [`surface`] — the surface-flow options as one serde value and the constructor that picks the
 //!   stepper ([`surface::surface_stepper`]), [`adaptive`] — the adaptive step (halve a refused
-//!   step up to four times).
+//!   step up to four times), [`presets`] — the Surfaces lab's named experiments (the seed's
+//!   Figures 2 and 3).
 //!
 //! Pure functions over plain data; no web dependencies.
 
@@ -22,6 +23,7 @@ pub use decflow_solve as solve;
 
 pub mod adaptive;
 pub mod choices;
+pub mod presets;
 pub mod surface;
 
 /// Version of the kernels (the workspace version).

@@ -7,7 +7,7 @@ import { SURFACE_FIELD, entry } from '../../generated/choices';
 import { attachFileDrop } from '../../widgets/file-drop';
 import { EXAMPLES } from './examples';
 import { FLOWS, FLOW_NAMES, type ParamSpec, type ParamValue } from './flows';
-import { COLOR_NAMES, MAX_PANELS, isFileMesh, isTexture } from './settings';
+import { COLOR_NAMES, MAX_PANELS, RACE_RANGE, isFileMesh, isTexture } from './settings';
 import type { SurfaceState } from './state';
 
 export interface ControlEvents {
@@ -23,6 +23,8 @@ export interface ControlEvents {
   param(key: string, value: ParamValue): void;
   color(name: SurfaceState['settings']['colorMap']): void;
   wireframe(on: boolean): void;
+  /** Race mode on with this budget in seconds, or off (undefined). */
+  race(seconds: number | undefined): void;
   dismiss(): void;
 }
 
@@ -81,6 +83,8 @@ export class Controls {
   private readonly count = el('select', { id: 'surface-panels' }, 'number of panels');
   private readonly color = el('select', { id: 'surface-color' }, 'colour map');
   private readonly wire = el('input', { type: 'checkbox', id: 'surface-wire' });
+  private readonly raceOn = el('input', { type: 'checkbox', id: 'surface-race-on' });
+  private readonly raceSeconds = el('input', { type: 'number', id: 'surface-race', min: String(RACE_RANGE.min), max: String(RACE_RANGE.max), step: '1' }, 'race budget in seconds');
   private readonly params = new Map<string, ParamControl>();
   private readonly groups = new Map<string, HTMLElement>();
 
@@ -129,8 +133,21 @@ export class Controls {
       this.groups.set(f, group);
       this.flowRow.append(group);
     }
-    this.flowRow.append(labeled('colour', this.color), labeled('wireframe', this.wire));
+    this.flowRow.append(labeled('colour', this.color), labeled('wireframe', this.wire), this.raceGroup(on));
     root.append(this.source, this.flowRow);
+  }
+
+  /** The race (seed Figure 3): on / off and the budget every panel gets. */
+  private raceGroup(on: ControlEvents): HTMLElement {
+    const g = el('span', { className: 'ctl-group race-controls', title: 'The race (seed Figure 3): every panel gets the same wall-clock budget and runs at its own largest stable step' });
+    const seconds = () => {
+      const v = Number(this.raceSeconds.value);
+      return Number.isFinite(v) && this.raceSeconds.value.trim() !== '' ? Math.min(RACE_RANGE.max, Math.max(RACE_RANGE.min, v)) : RACE_RANGE.default;
+    };
+    this.raceOn.addEventListener('change', () => on.race(this.raceOn.checked ? seconds() : undefined));
+    this.raceSeconds.addEventListener('change', () => on.race(seconds()));
+    g.append(labeled('race', this.raceOn), labeled('s', this.raceSeconds));
+    return g;
   }
 
   sync(s: SurfaceState): void {
@@ -138,7 +155,11 @@ export class Controls {
     const file = isFileMesh(st.mesh);
     this.fileOption.hidden = !file;
     this.example.value = file ? '' : st.mesh;
-    this.play.textContent = s.playing ? 'Pause' : 'Play';
+    const racing = st.race !== undefined;
+    this.play.textContent = racing ? (s.playing ? 'Stop' : 'Race') : s.playing ? 'Pause' : 'Play';
+    this.raceOn.checked = racing;
+    this.raceSeconds.hidden = !racing;
+    if (document.activeElement !== this.raceSeconds) this.raceSeconds.value = String(st.race ?? RACE_RANGE.default);
     this.play.setAttribute('aria-pressed', String(s.playing));
     this.count.value = String(st.panels.length);
     for (const [key, c] of this.params) if (document.activeElement !== c.input) c.set(st.params[key]);

@@ -1,7 +1,7 @@
 // One flow panel of the Surfaces lab: its flow and (for the flows that take one) its Laplacian, a
 // 3D view, the message area under the view (why it stopped, wrapping, never in the header), the
 // live numbers and plots. The flow itself runs in ./flow-worker.
-import { LAPLACIAN, type LaplacianName, type SurfaceFlowName } from '../../generated/choices';
+import { CONFORMAL_CONSTRAINTS, LAPLACIAN, type ConformalConstraintsName, type LaplacianName, type SurfaceFlowName } from '../../generated/choices';
 import type { HelpEntry } from '../../app/lab';
 import { colorize } from '../../widgets/colormap';
 import type { MeshViewport } from '../../widgets/mesh-viewport';
@@ -10,9 +10,10 @@ import type { FlowReport } from '../../workers/surface-flow-protocol';
 import { isTexture, type Coloring } from './settings';
 import { stopMessage, stopText, type StopContext } from './advice';
 import { FlowWorker, type FlowFailure } from './flow-worker';
-import { FLOWS, FLOW_NAMES, type ParamValues } from './flows';
-import { panelHelp } from './help';
+import { FLOWS, FLOW_NAMES, variantValue, type ParamValues } from './flows';
+import { panelHelp, panelTitle } from './help';
 import { numberSpans, reportNote } from './panel-numbers';
+import { RaceStatus } from './race-status';
 import type { PanelSpec } from './settings';
 import type { PanelMesh } from './state';
 
@@ -35,6 +36,10 @@ export class FlowPanel {
   readonly viewHost = document.createElement('div');
   readonly flowSelect: HTMLSelectElement;
   readonly laplacianSelect: HTMLSelectElement;
+  /** The conformal flow's constraint set (its panel-level variant; ./flows VariantUi). */
+  readonly constraintsSelect: HTMLSelectElement;
+  /** The constraint set this panel chose; undefined: the lab-wide `cons` parameter. */
+  private constraints?: ConformalConstraintsName;
   readonly exportButton = document.createElement('button');
   private readonly numbers = document.createElement('div');
   private readonly warning = document.createElement('p');
@@ -49,6 +54,11 @@ export class FlowPanel {
   private lastW?: number;
   /** What the stop advice needs to know beyond the panel (the parameters, the mesh's genus). */
   context: () => Omit<StopContext, 'panel' | 'step'> = () => ({ params: {}, genus: null });
+  /** The race budget in seconds while the lab is in race mode (settings.race), else undefined. */
+  raceBudget: () => number | undefined = () => undefined;
+  private readonly raceStatus = new RaceStatus();
+  /** Steps taken in the running race. */
+  private raceSteps = 0;
 
   constructor(parent: HTMLElement, readonly index: number, spec: PanelSpec, onChange: (spec: PanelSpec) => void) {
     this.root.className = 'flow-panel';
@@ -57,12 +67,16 @@ export class FlowPanel {
     this.flowSelect.className = 'panel-flow';
     this.laplacianSelect = select(`Laplacian of panel ${index + 1}`, LAPLACIAN.choices, spec.laplacian);
     this.laplacianSelect.className = 'panel-laplacian';
-    for (const s of [this.flowSelect, this.laplacianSelect]) s.addEventListener('change', () => (this.syncSelects(), onChange(this.spec)));
+    this.constraints = spec.constraints;
+    this.constraintsSelect = select(`constraints of panel ${index + 1}`, CONFORMAL_CONSTRAINTS.choices, spec.constraints ?? CONFORMAL_CONSTRAINTS.default);
+    this.constraintsSelect.className = 'panel-constraints';
+    this.constraintsSelect.addEventListener('change', () => (this.constraints = this.constraintsSelect.value as ConformalConstraintsName));
+    for (const s of [this.flowSelect, this.laplacianSelect, this.constraintsSelect]) s.addEventListener('change', () => (this.syncSelects(), onChange(this.spec)));
     this.exportButton.type = 'button';
     this.exportButton.textContent = 'Export OBJ';
     this.exportButton.className = 'export-obj';
     const head = document.createElement('header');
-    head.append(this.flowSelect, this.laplacianSelect, this.exportButton);
+    head.append(this.flowSelect, this.laplacianSelect, this.constraintsSelect, this.exportButton);
     this.viewHost.className = 'viewport';
     this.status.className = 'panel-status';
     this.status.setAttribute('role', 'status');
@@ -78,7 +92,7 @@ export class FlowPanel {
     const area = document.createElement('div');
     area.className = 'view-area';
     area.append(this.viewHost, notes);
-    this.root.append(head, area, this.numbers);
+    this.root.append(head, area, this.raceStatus.el, this.numbers);
     this.plots = new SeriesPlots(this.root, [
       { key: 'volume', label: 'volume' },
       { key: 'area', label: 'area' },
@@ -94,7 +108,11 @@ export class FlowPanel {
   }
 
   get spec(): PanelSpec {
-    return { flow: this.flowSelect.value as SurfaceFlowName, laplacian: this.laplacianSelect.value as LaplacianName };
+    return {
+      flow: this.flowSelect.value as SurfaceFlowName,
+      laplacian: this.laplacianSelect.value as LaplacianName,
+      ...(this.constraints ? { constraints: this.constraints } : {}),
+    };
   }
 
   get state(): PanelState {
@@ -102,16 +120,25 @@ export class FlowPanel {
   }
 
   help(): HelpEntry {
-    return panelHelp(this.spec);
+    return panelHelp(this.spec, this.context().params);
   }
 
-  private syncSelects(): void {
+  /** Show the selects of the panel's flow and its variant (the lab-wide `cons` where the panel
+   *  chose no constraint set); the panel's title (`title`, `data-variant`) says the variant. */
+  syncSelects(): void {
     const spec = this.spec;
-    // kept in the layout when unused, so every panel's view starts at the same height
-    this.laplacianSelect.style.visibility = FLOWS[spec.flow].usesLaplacian ? '' : 'hidden';
-    this.laplacianSelect.disabled = !FLOWS[spec.flow].usesLaplacian;
+    const field = FLOWS[spec.flow].variant.field;
+    // one variant select shows, in the same place, so every panel's view starts at the same height
+    this.laplacianSelect.hidden = field !== 'laplacian';
+    this.laplacianSelect.disabled = field !== 'laplacian';
+    this.constraintsSelect.hidden = field !== 'constraints';
+    this.constraintsSelect.disabled = field !== 'constraints';
+    const variant = variantValue(spec.flow, spec, this.context().params);
+    if (field === 'constraints' && variant) this.constraintsSelect.value = variant;
     this.root.dataset.flow = spec.flow;
     this.root.dataset.laplacian = spec.laplacian;
+    this.root.dataset.variant = variant;
+    this.root.title = panelTitle(spec, this.context().params);
   }
 
   /** A new mesh (or the input again): every old number, plot, note and message goes. */
@@ -123,6 +150,7 @@ export class FlowPanel {
     this.calm = 0;
     this.setState('idle', '');
     delete this.root.dataset.steps;
+    this.raceStatus.clear();
   }
 
   private ready(r: FlowReport): void {
@@ -140,6 +168,7 @@ export class FlowPanel {
     this.plots.push(r.step, r as unknown as Record<string, number>);
     this.show(r);
     this.root.dataset.steps = String(r.step);
+    if (r.race_spent !== undefined) this.raceStatus.progress(r.race_spent, ++this.raceSteps);
     this.calm = before !== undefined && Math.abs(r.willmore - before) <= CONVERGED_REL * Math.abs(before) ? this.calm + 1 : 0;
     if (this.calm >= CONVERGED_STEPS) this.setState('converged', `converged at step ${r.step}: W = ${r.willmore.toPrecision(6)} no longer changes (by less than 1 in 10⁷ per step)`);
   }
@@ -159,7 +188,24 @@ export class FlowPanel {
       this.lastW = undefined;
     }
     delete this.root.dataset.stop;
-    await this.flow.load(mesh, FLOWS[this.spec.flow].options(v, this.spec.laplacian), resume);
+    const race = this.raceBudget() === undefined ? undefined : FLOWS[this.spec.flow].raceEntry(this.spec);
+    await this.flow.load(mesh, FLOWS[this.spec.flow].options(v, this.spec), resume, race);
+  }
+
+  /** The race (seed Figure 3): from the input, step for `seconds` of step time at the flow's own
+   *  largest stable step, drawing the mesh as it moves; then the final W and QC in the panel. */
+  async race(v: ParamValues, seconds: number, colorMap: Coloring): Promise<void> {
+    await this.reset(v);
+    if (this.state === 'failed') return;
+    const f = FLOWS[this.spec.flow];
+    this.colorKind = colorMap;
+    this.raceSteps = 0;
+    this.setState('running', '');
+    this.raceStatus.start(seconds);
+    const summary = await this.flow.race(seconds, Number(v[f.stepKey]), f.adaptive, isTexture(colorMap) ? 'none' : colorMap);
+    if (summary) this.raceStatus.finish(summary);
+    else this.raceStatus.cancelled();
+    if (this.state === 'running') this.setState('idle', '');
   }
 
   /** Run `steps` steps with the panel's flow parameters. */
@@ -188,7 +234,8 @@ export class FlowPanel {
   async cancel(v: ParamValues): Promise<void> {
     this.root.classList.remove('busy');
     const step = this.flow.report?.step ?? 0;
-    await this.flow.cancel(FLOWS[this.spec.flow].options(v, this.spec.laplacian));
+    this.raceStatus.cancelled();
+    await this.flow.cancel(FLOWS[this.spec.flow].options(v, this.spec));
     this.setState('idle', `cancelled; kept step ${step}`);
   }
 

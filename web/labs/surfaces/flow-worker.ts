@@ -1,7 +1,7 @@
 // One panel's flow off the main thread: a Worker (web/workers/surface-flow.worker.ts) that owns
 // the kernels' SurfaceFlow, the input mesh, the last good state it sent and its last report. A
 // failed or cancelled step loses nothing: the panel keeps the last good state. No DOM.
-import type { ColorField, FlowOptions, FlowReport, FromWorker, ToWorker } from '../../workers/surface-flow-protocol';
+import type { ColorField, FlowOptions, FlowReport, FromWorker, RaceSummary, ToWorker } from '../../workers/surface-flow-protocol';
 import type { ErrorCodeName } from '../../generated/choices';
 import { compiledKernels } from '../../wasm/kernels';
 import type { PanelMesh } from './state';
@@ -24,6 +24,10 @@ export interface FlowEvents {
 export class FlowWorker {
   private worker?: Worker;
   private pending?: () => void;
+  /** The running race's summary sink. */
+  private raced?: (s: RaceSummary) => void;
+  /** The race entry the flow was set up for (`load`'s `race`), kept for a cancel. */
+  private raceEntry?: string;
   /** The mesh Reset goes back to. */
   input?: PanelMesh;
   /** Last good state (float64) and the faces it belongs to. */
@@ -35,7 +39,8 @@ export class FlowWorker {
 
   /** Start (or restart) on `mesh`; `resume`: it is a later state of the same input (a changed
    *  option or a cancelled step), so the step count goes on. Resolves when the flow is set up. */
-  load(mesh: PanelMesh, options: FlowOptions, resume = false): Promise<void> {
+  load(mesh: PanelMesh, options: FlowOptions, resume = false, race?: string): Promise<void> {
+    this.raceEntry = race;
     if (!resume) {
       this.input = mesh;
       this.report = undefined;
@@ -52,7 +57,7 @@ export class FlowWorker {
       this.settle();
       this.pending = resolve;
       // the page's compiled kernels: the worker instantiates them, no fetch, no compile
-      const msg: ToWorker = { type: 'init', positions: mesh.positions.slice(), faces: mesh.faces.slice(), options, module: compiledKernels() };
+      const msg: ToWorker = { type: 'init', positions: mesh.positions.slice(), faces: mesh.faces.slice(), options, module: compiledKernels(), race };
       w.postMessage(msg);
     });
   }
@@ -69,11 +74,25 @@ export class FlowWorker {
     });
   }
 
+  /** Race for `seconds` of step time (the worker's race loop, web/workers/race-loop.ts); resolves
+   *  with the summary, or undefined when the race was cancelled or the worker failed. */
+  race(seconds: number, step: number, adaptive: boolean, colorMap: ColorField): Promise<RaceSummary | undefined> {
+    if (!this.worker || this.failed) return Promise.resolve(undefined);
+    return new Promise((resolve) => {
+      this.settle();
+      let summary: RaceSummary | undefined;
+      this.raced = (s) => (summary = s);
+      this.pending = () => resolve(summary);
+      const msg: ToWorker = { type: 'race', seconds, step, adaptive, colorMap };
+      this.worker!.postMessage(msg);
+    });
+  }
+
   /** Stop a running step now: the worker is replaced by a fresh one on the last good state. */
   cancel(options: FlowOptions): Promise<void> {
     this.settle();
     if (!this.current) return Promise.resolve();
-    return this.load(this.current, options, true);
+    return this.load(this.current, options, true, this.raceEntry);
   }
 
   get busy(): boolean {
@@ -97,6 +116,10 @@ export class FlowWorker {
       this.current = { positions: m.positions, faces: this.current!.faces };
       this.on.step(this.report, m.positions, m.field);
     } else if (m.type === 'done') {
+      this.settle();
+    } else if (m.type === 'race-done') {
+      this.raced?.(m.summary);
+      this.raced = undefined;
       this.settle();
     } else if (m.type === 'error') {
       this.fail({ message: m.message, code: m.code, retrySmallerStep: m.retrySmallerStep ?? false });

@@ -7,8 +7,10 @@ import {
   EIGEN_METHOD,
   NORMALIZATION,
   SOLVER,
+  LAPLACIAN,
   SURFACE_FLOW,
   entry,
+  type ConformalConstraintsName,
   type LaplacianName,
   type SurfaceFlowName,
 } from '../../generated/choices';
@@ -47,24 +49,49 @@ export interface FlagParam extends ParamBase {
 }
 export type ParamSpec = NumberParam | ChoiceParam | FlagParam;
 
+/** A panel's own choice beside its flow (the variant): MCF's Laplacian or the conformal flow's
+ *  constraint set, so two panels of one flow can differ (`ops=cotan,umbrella`,
+ *  `ops=conformal:constrained,conformal:no-handles`). */
+export interface VariantUi {
+  /** Which PanelSpec field holds it. */
+  field: 'laplacian' | 'constraints';
+  /** The select's label ("Laplacian", "constraints"). */
+  label: string;
+  choices: readonly { name: string; label: string; aliases?: readonly string[] }[];
+}
+
+/** What a panel runs: its flow and its variant (./settings PanelSpec, repeated here so that this
+ *  module needs no import from ./settings). */
+export interface PanelVariant {
+  laplacian: LaplacianName;
+  /** The conformal flow's constraint set; undefined: the lab-wide `cons` parameter. */
+  constraints?: ConformalConstraintsName;
+}
+
 export interface FlowUi {
   name: SurfaceFlowName;
   /** The menu label (the kernels'). */
   label: string;
   /** Whether a panel of this flow also picks a Laplacian (the kernels' LAPLACIAN list). */
   usesLaplacian: boolean;
+  /** The panel-level choice of this flow. */
+  variant: VariantUi;
   /** Its parameters; the first is the step. */
   params: readonly ParamSpec[];
   /** The step's key (a number parameter; scale-free: multiples of the flow's time unit). */
   stepKey: string;
   /** Retry a refused step with the step halved (the kernels' `adaptive_default`). */
   adaptive: boolean;
-  /** The kernels' options object for these values (and the panel's Laplacian). */
-  options(v: ParamValues, laplacian: LaplacianName): FlowOptions;
+  /** The kernels' options object for these values and the panel's variant. */
+  options(v: ParamValues, panel: PanelVariant): FlowOptions;
+  /** The panel's entry of the race (seed Figure 3; the kernels' RaceFlow / `decflow race
+   *  --flows`): a Laplacian's name for implicit MCF, else the flow's name. */
+  raceEntry(panel: PanelVariant): string;
 }
 
-const choices = (list: { readonly choices: readonly { readonly name: string; readonly label: string }[] }) =>
-  list.choices.map((c) => ({ name: c.name, label: c.label }));
+const choices = (list: { readonly choices: readonly { readonly name: string; readonly label: string; readonly aliases?: readonly string[] }[] }) =>
+  list.choices.map((c) => ({ name: c.name, label: c.label, ...(c.aliases ? { aliases: c.aliases } : {}) }));
+const LAPLACIAN_VARIANT: VariantUi = { field: 'laplacian', label: 'Laplacian', choices: choices(LAPLACIAN) };
 const flow = (name: SurfaceFlowName) => entry(SURFACE_FLOW, name);
 
 /** Implicit mean curvature flow (docs/mcf.md#mcf-system): t in units of the Laplacian's time unit
@@ -73,6 +100,7 @@ const MCF: FlowUi = {
   name: 'mcf',
   label: flow('mcf')?.label ?? 'mean curvature flow',
   usesLaplacian: true,
+  variant: LAPLACIAN_VARIANT,
   stepKey: 't',
   adaptive: flow('mcf')?.adaptive_default ?? false,
   params: [
@@ -83,7 +111,7 @@ const MCF: FlowUi = {
     { key: 'fixbd', kind: 'flag', label: 'fix boundary', title: 'Hold the boundary vertices in place', default: false },
     { key: 'solver', kind: 'choice', label: 'solver', title: 'The linear solver of each MCF step', default: SOLVER.default, choices: choices(SOLVER) },
   ],
-  options: (v, laplacian) => ({
+  options: (v, { laplacian }) => ({
     flow: 'mcf',
     laplacian,
     normalize: v.norm as never,
@@ -91,6 +119,7 @@ const MCF: FlowUi = {
     fixBoundary: v.fixbd === true,
     solver: v.solver as never,
   }),
+  raceEntry: (p) => p.laplacian,
 };
 
 /** Conformal curvature flow (docs/conformal.md#conformal-step): τ in curvature space, the eigen
@@ -99,28 +128,41 @@ const CONFORMAL: FlowUi = {
   name: 'conformal',
   label: flow('conformal')?.label ?? 'conformal',
   usesLaplacian: false,
+  variant: { field: 'constraints', label: 'constraints', choices: choices(CONFORMAL_CONSTRAINTS) },
   stepKey: 'tau',
   adaptive: flow('conformal')?.adaptive_default ?? true,
   params: [
     { key: 'tau', kind: 'number', label: 'τ (conformal)', title: 'Conformal step τ in curvature space, in (0, 1); a refused step is retried with τ halved',
       default: flow('conformal')?.default_step ?? 0.5, min: 0.01, max: 0.99 },
     { key: 'eigen', kind: 'choice', label: 'eigen', title: 'How the smallest eigenvector of the Dirac operator is found', default: EIGEN_METHOD.default, choices: choices(EIGEN_METHOD) },
-    { key: 'cons', kind: 'choice', label: 'constraints', title: 'Which constraints ρ̇ keeps: off {1, N} (no translation or uniform scaling) and, on handles, the period conditions; the others are for comparison (seed Figure 2)',
+    { key: 'cons', kind: 'choice', label: 'constraints', title: 'Which constraints ρ̇ keeps (for the conformal panels that choose none in their header): off {1, N} (no translation or uniform scaling) and, on handles, the period conditions; the others are for comparison (seed Figure 2)',
       default: CONFORMAL_CONSTRAINTS.default, choices: choices(CONFORMAL_CONSTRAINTS),
       // `cons=0` (constraints off) of earlier links: the closest set is no {1, N} projection
       aliases: { '0': 'conformal-no-projection', '1': CONFORMAL_CONSTRAINTS.default } },
   ],
-  options: (v) => ({
+  options: (v, panel) => ({
     flow: 'conformal',
     eigen: { method: v.eigen as never },
-    constraints: v.cons as never,
+    constraints: panel.constraints ?? (v.cons as ConformalConstraintsName),
   }),
+  raceEntry: () => 'conformal',
 };
 
 /** Every flow of the kernels' list, in its order (a flow the lab has no description for would be
  *  a build-time type error here). */
 export const FLOWS: Record<SurfaceFlowName, FlowUi> = { mcf: MCF, conformal: CONFORMAL };
 export const FLOW_NAMES: readonly SurfaceFlowName[] = SURFACE_FLOW.choices.map((c) => c.name);
+
+/** The variant's value of `panel` for `flow`: its Laplacian, or its constraint set (the lab-wide
+ *  `cons` when the panel gives none). */
+export function variantValue(flow: SurfaceFlowName, panel: PanelVariant, v: ParamValues): string {
+  return FLOWS[flow].variant.field === 'laplacian' ? panel.laplacian : (panel.constraints ?? String(v.cons ?? CONFORMAL_CONSTRAINTS.default));
+}
+
+/** The name of `token` among `variant`'s choices (a name or an alias), or undefined. */
+export function variantName(variant: VariantUi, token: string): string | undefined {
+  return variant.choices.find((c) => c.name === token || c.aliases?.includes(token))?.name;
+}
 
 /** Every parameter of every flow. */
 export const ALL_PARAMS: readonly ParamSpec[] = FLOW_NAMES.flatMap((f) => FLOWS[f].params);

@@ -2,9 +2,24 @@
 // docs section with their mathematics. A panel's entry follows what it runs: its flow, and for
 // MCF its Laplacian (one the lab has no sentence for gets the kernels' description).
 import type { HelpEntry } from '../../app/lab';
-import { LAPLACIAN, entry, type LaplacianName } from '../../generated/choices';
-import { FLOWS } from './flows';
+import { CONFORMAL_CONSTRAINTS, LAPLACIAN, entry, type LaplacianName } from '../../generated/choices';
+import { FLOWS, variantValue, type ParamValues } from './flows';
 import type { PanelSpec } from './settings';
+
+/** A panel's title: its flow and its variant ("conformal (spin transformations), no handle
+ *  constraints"), with the lab-wide `cons` where the panel chose none. */
+export function panelTitle(spec: PanelSpec, v: ParamValues = {}): string {
+  const f = FLOWS[spec.flow];
+  const name = variantValue(spec.flow, spec, v);
+  const list = f.variant.field === 'laplacian' ? LAPLACIAN : CONFORMAL_CONSTRAINTS;
+  return `${f.label}, ${entry(list, name)?.label ?? name}`;
+}
+
+/** What each constraint set shows (seed Figure 2). */
+const CONSTRAINT_TEXT: Record<string, string> = {
+  'conformal-no-handles': ' Without the handle constraints the periods around the handles are not kept closed: the spin transformation is no longer integrable, the Poisson solve leaves a misfit and the texture shears (seed Figure 2).',
+  'conformal-no-projection': ' Without the {1, N} projection ρ̇ keeps its translation and uniform-scaling parts (the comparison of seed Figure 2 on a sphere).',
+};
 
 const MCF_TEXT: Partial<Record<LaplacianName, string>> = {
   umbrella: 'Implicit MCF with the umbrella operator, which assumes equal edges: vertices slide along the surface and an irregular mesh is distorted.',
@@ -15,7 +30,7 @@ const MCF_TEXT: Partial<Record<LaplacianName, string>> = {
 
 const MCF_DOC: Partial<Record<LaplacianName, string>> = { 'intrinsic-delaunay': 'intrinsic-delaunay.md#intrinsic-delaunay' };
 
-export function panelHelp(spec: PanelSpec): HelpEntry {
+export function panelHelp(spec: PanelSpec, v: ParamValues = {}): HelpEntry {
   if (spec.flow === 'mcf') {
     const lap = entry(LAPLACIAN, spec.laplacian);
     return {
@@ -25,10 +40,11 @@ export function panelHelp(spec: PanelSpec): HelpEntry {
       doc: MCF_DOC[spec.laplacian] ?? 'mcf.md#mcf-laplacians',
     };
   }
+  const cons = variantValue(spec.flow, spec, v);
   return {
-    panel: FLOWS.conformal.label,
-    text: 'The conformal curvature flow by spin transformations: it lowers the Willmore energy in curvature space and keeps the triangles’ shapes (QC distortion near 1), at steps far beyond what MCF allows.',
-    seed: '§2 (the conformal flow, μᵗ = μ⁰ − 2tH) and Figure 3',
-    doc: 'conformal.md#conformal-step',
+    panel: panelTitle(spec, v),
+    text: `The conformal curvature flow by spin transformations: it lowers the Willmore energy in curvature space and keeps the triangles’ shapes (QC distortion near 1), at steps far beyond what MCF allows.${CONSTRAINT_TEXT[cons] ?? ''}`,
+    seed: CONSTRAINT_TEXT[cons] ? '§2 (the conformal flow) and Figure 2' : '§2 (the conformal flow, μᵗ = μ⁰ − 2tH) and Figure 3',
+    doc: CONSTRAINT_TEXT[cons] ? 'conformal.md#conformal-constraint-sets' : 'conformal.md#conformal-step',
   };
 }

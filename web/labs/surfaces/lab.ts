@@ -68,6 +68,7 @@ class SurfacesLabView {
     this.layout();
     this.store.subscribe((s, prev) => {
       this.controls.sync(s);
+      if (s.settings.params !== prev.settings.params) this.panels.forEach((p) => p.syncSelects());
       if (s.settings !== prev.settings || s.playing !== prev.playing) opts.onState?.(this.params(), s.playing);
     });
     this.controls.sync(this.store.get());
@@ -128,6 +129,7 @@ class SurfacesLabView {
       panels: (n) => void this.setPanels(Array.from({ length: n }, (_, i) => this.settings().panels[i] ?? DEFAULT_PANELS[i])),
       param: (key, v) => this.setParam(key, v),
       color: (colorMap) => (this.setSettings({ colorMap }), this.panels.forEach((p) => p.redrawField(colorMap))),
+      race: (seconds) => this.setRace(seconds),
       wireframe: (on) => {
         this.setSettings({ wireframe: on });
         this.panels.forEach((p) => (p.viewport?.viewer.setWireframe(on), p.viewport?.redraw()));
@@ -184,6 +186,8 @@ class SurfacesLabView {
   private async addPanel(spec: PanelSpec): Promise<void> {
     const p = new FlowPanel(this.panelsHost, this.panels.length, spec, () => this.panelChanged(p));
     p.context = () => ({ params: this.settings().params, genus: this.store.get().mesh?.info.genus ?? null });
+    p.raceBudget = () => this.settings().race;
+    p.syncSelects();
     if (p.index === 0) p.viewHost.id = 'surface-viewport';
     p.exportButton.addEventListener('click', () => this.exportObj(p));
     this.panels.push(p);
@@ -203,6 +207,15 @@ class SurfacesLabView {
     const m = this.store.get().mesh;
     if (m) for (const p of this.panels) if (p.spec.flow === owner) void p.load(p.flow.current ?? m, this.settings().params, true);
     if (key === 'norm') this.views.fit();
+  }
+
+  /** Race mode on (with its budget) or off: the panels start again from the input, set up for it. */
+  private setRace(seconds: number | undefined): void {
+    const was = this.settings().race;
+    this.store.set({ playing: false });
+    this.setSettings({ race: seconds });
+    const m = this.store.get().mesh;
+    if (m && (was === undefined) !== (seconds === undefined)) for (const p of this.panels) void p.load(m, this.settings().params);
   }
 
   /** Download panel `p`'s current mesh as an OBJ file named after the mesh, flow and step. */

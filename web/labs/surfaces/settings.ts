@@ -3,13 +3,13 @@
 // defaults only; the URL form is ./url.
 import { LAPLACIAN, SURFACE_FIELD_NAMES, type LaplacianName, type SurfaceFlowName } from '../../generated/choices';
 import type { ColorField } from '../../workers/surface-flow-protocol';
-import { defaultParams, type ParamValues } from './flows';
+import { defaultParams, type PanelVariant, type ParamValues } from './flows';
 
-/** What one panel runs. The Laplacian is kept when the flow does not use it (switching back to
- *  MCF finds it again). */
-export interface PanelSpec {
+/** What one panel runs: a flow and its variant (./flows VariantUi: the Laplacian for MCF, the
+ *  constraint set for the conformal flow). The Laplacian is kept when the flow does not use it
+ *  (switching back to MCF finds it again). */
+export interface PanelSpec extends PanelVariant {
   flow: SurfaceFlowName;
-  laplacian: LaplacianName;
 }
 
 export interface SurfaceSettings {
@@ -22,7 +22,13 @@ export interface SurfaceSettings {
   params: ParamValues;
   colorMap: Coloring;
   wireframe: boolean;
+  /** The race (seed Figure 3): every panel's wall-clock budget in seconds, each flow at its own
+   *  largest stable step; undefined: the panels step in lockstep. */
+  race?: number;
 }
+
+/** The race budget's range and default, in seconds. */
+export const RACE_RANGE = { min: 1, max: 120, default: 10 } as const;
 
 export const MAX_PANELS = 3;
 export const DEFAULT_MESH = 'noisy-sphere';

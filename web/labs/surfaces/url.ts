@@ -5,16 +5,23 @@
 //   mesh    an example's name (the kernels' SURFACE_EXAMPLE), or file:<name> for an opened OBJ
 //           (the file itself is not in the link)
 //   res     the example's resolution (icosphere level / torus grid), 0–7
+//   preset  a named experiment (./presets: the kernels' surface_preset list, e.g. figure-2): its
+//           mesh, panels, steps, colour and race budget; the link's own values override them, and
+//           the link written back spells the expanded settings out (no preset key)
 //   ops     the panels, comma-separated: a Laplacian's name (MCF with it: umbrella, cotan, …), a
-//           flow's name (conformal), or flow:laplacian
+//           flow's name (conformal), or flow:variant — the flow's panel-level choice (./flows
+//           VariantUi): mcf:cotan, conformal:conformal-no-handles (or its alias no-handles)
 //   t, norm, fixed, fixbd, solver, tau, eigen, cons
-//           the flows' parameters (./flows: each flow's own list), flags as 1 / 0
+//           the flows' parameters (./flows: each flow's own list), flags as 1 / 0; cons is the
+//           constraint set of the conformal panels whose entry names none
 //   color   none or a per-vertex field; wire=1 the wireframe
+//   race    the race (seed Figure 3): every panel's wall-clock budget in seconds; 0 turns it off
 //   play=1  playing (the shell adds it)
 import { clampNote } from '../../app/clamp';
 import { LAPLACIAN_NAMES, SURFACE_EXAMPLE_NAMES, type LaplacianName, type SurfaceFlowName } from '../../generated/choices';
-import { ALL_PARAMS, FLOWS, FLOW_NAMES, type ParamSpec, type ParamValue, type ParamValues } from './flows';
-import { COLOR_NAMES, DEFAULT_LAPLACIAN, MAX_PANELS, defaultSettings, isFileMesh, type PanelSpec, type SurfaceSettings } from './settings';
+import { ALL_PARAMS, FLOWS, FLOW_NAMES, variantName, type ParamSpec, type ParamValue, type ParamValues } from './flows';
+import { PRESET_NAMES, expandPreset } from './presets';
+import { COLOR_NAMES, DEFAULT_LAPLACIAN, MAX_PANELS, RACE_RANGE, defaultSettings, isFileMesh, type PanelSpec, type SurfaceSettings } from './settings';
 
 export const RES_RANGE = { min: 0, max: 7 } as const;
 
@@ -30,23 +37,33 @@ export interface UrlState {
 const isLaplacian = (s: string): s is LaplacianName => (LAPLACIAN_NAMES as readonly string[]).includes(s);
 const isFlow = (s: string): s is SurfaceFlowName => (FLOW_NAMES as readonly string[]).includes(s);
 
-/** One `ops` entry as a panel, or undefined. */
+/** One `ops` entry as a panel, or undefined: a Laplacian's name (MCF), a flow's name (its
+ *  default variant: the default Laplacian, or the lab-wide `cons`), or flow:variant. */
 export function parsePanel(token: string): PanelSpec | undefined {
-  const [a, b] = token.split(':');
+  const [a, b, extra] = token.split(':');
+  if (extra !== undefined) return undefined;
   if (b === undefined) {
     if (isLaplacian(a)) return { flow: 'mcf', laplacian: a };
     if (isFlow(a)) return { flow: a, laplacian: DEFAULT_LAPLACIAN };
     return undefined;
   }
-  return isFlow(a) && FLOWS[a].usesLaplacian && isLaplacian(b) ? { flow: a, laplacian: b } : undefined;
+  if (!isFlow(a)) return undefined;
+  const v = FLOWS[a].variant;
+  const name = variantName(v, b);
+  if (name === undefined) return undefined;
+  return v.field === 'laplacian' ? { flow: a, laplacian: name as LaplacianName } : { flow: a, laplacian: DEFAULT_LAPLACIAN, constraints: name as PanelSpec['constraints'] };
 }
 
-/** A panel's `ops` entry: the Laplacian's name for MCF (today's links), the flow's name for a flow
- *  without a Laplacian, else flow:laplacian. */
+/** A panel's `ops` entry: the Laplacian's name for MCF (today's links), the flow's name for a
+ *  panel that takes the lab-wide default, else flow:variant. */
 export function formatPanel(p: PanelSpec): string {
-  if (!FLOWS[p.flow].usesLaplacian) return p.flow;
+  const v = FLOWS[p.flow].variant;
+  if (v.field === 'constraints') return p.constraints ? `${p.flow}:${p.constraints}` : p.flow;
   return p.flow === 'mcf' ? p.laplacian : `${p.flow}:${p.laplacian}`;
 }
+
+/** The `ops` entries a link may use, for a message. */
+const panelForms = () => [...LAPLACIAN_NAMES, ...FLOW_NAMES.filter((f) => !FLOWS[f].usesLaplacian), ...FLOW_NAMES.map((f) => `${f}:${FLOWS[f].variant.field === 'laplacian' ? 'LAPLACIAN' : FLOWS[f].variant.choices.map((c) => c.aliases?.[0] ?? c.name).join('|')}`)].join(', ');
 
 function readValue(spec: ParamSpec, raw: string, problems: string[]): ParamValue | undefined {
   if (spec.kind === 'flag') {
@@ -75,7 +92,7 @@ function readPanels(raw: string | null, problems: string[]): PanelSpec[] | undef
   for (const t of tokens) {
     const p = parsePanel(t);
     if (p) panels.push(p);
-    else problems.push(`ignored panel '${t}' (use ${[...LAPLACIAN_NAMES, ...FLOW_NAMES.filter((f) => !FLOWS[f].usesLaplacian)].join(', ')})`);
+    else problems.push(`ignored panel '${t}' (use ${panelForms()})`);
   }
   if (panels.length > MAX_PANELS) problems.push(`at most ${MAX_PANELS} panels: kept the first ${MAX_PANELS}`);
   return panels.length ? panels.slice(0, MAX_PANELS) : undefined;
@@ -84,12 +101,23 @@ function readPanels(raw: string | null, problems: string[]): PanelSpec[] | undef
 export function readParams(p: URLSearchParams, exampleDefaults: ExampleDefaults = () => ({})): UrlState {
   const problems: string[] = [];
   const s = defaultSettings();
+  const presetName = p.get('preset');
+  const preset = presetName === null ? undefined : expandPreset(presetName);
+  if (presetName !== null && !preset) problems.push(`unknown preset '${presetName}' (use ${PRESET_NAMES.join(', ')})`);
+  if (preset) s.mesh = preset.mesh;
   const mesh = p.get('mesh');
   if (mesh && ((SURFACE_EXAMPLE_NAMES as readonly string[]).includes(mesh) || isFileMesh(mesh))) s.mesh = mesh;
   else if (mesh) problems.push(`unknown mesh '${mesh}' (use ${SURFACE_EXAMPLE_NAMES.join(', ')})`);
   const ex = exampleDefaults(s.mesh);
   Object.assign(s.params, ex.params);
   s.res = ex.res;
+  if (preset) {
+    // the preset over the example's defaults; the link's own values below override both
+    Object.assign(s.params, preset.params);
+    s.panels = preset.panels;
+    s.colorMap = preset.colorMap;
+    s.race = preset.race;
+  }
   const res = p.get('res');
   if (res !== null) {
     const v = Number(res);
@@ -106,6 +134,12 @@ export function readParams(p: URLSearchParams, exampleDefaults: ExampleDefaults 
   if (color !== null && (COLOR_NAMES as readonly string[]).includes(color)) s.colorMap = color as SurfaceSettings['colorMap'];
   else if (color !== null) problems.push(`ignored color=${color}: use ${COLOR_NAMES.join(', ')}`);
   s.wireframe = p.get('wire') === '1';
+  const race = p.get('race');
+  if (race !== null) {
+    const v = Number(race);
+    if (race.trim() === '' || !Number.isFinite(v)) problems.push(`ignored race=${race}: not a number of seconds`);
+    else s.race = v === 0 ? undefined : clampNote('race', v, RACE_RANGE.min, RACE_RANGE.max, problems);
+  }
   return { settings: s, problems };
 }
 
@@ -127,5 +161,6 @@ export function writeParams(s: SurfaceSettings, exampleDefaults: ExampleDefaults
   }
   if (s.colorMap !== 'none') p.set('color', s.colorMap);
   if (s.wireframe) p.set('wire', '1');
+  if (s.race !== undefined) p.set('race', String(s.race));
   return p;
 }
