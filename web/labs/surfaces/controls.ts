@@ -84,6 +84,7 @@ export class Controls {
   private readonly color = el('select', { id: 'surface-color' }, 'colour map');
   private readonly wire = el('input', { type: 'checkbox', id: 'surface-wire' });
   private readonly raceOn = el('input', { type: 'checkbox', id: 'surface-race-on' });
+  private raceBudget?: HTMLElement;
   private readonly raceSeconds = el('input', { type: 'number', id: 'surface-race', min: String(RACE_RANGE.min), max: String(RACE_RANGE.max), step: '1' }, 'race budget in seconds');
   private readonly params = new Map<string, ParamControl>();
   private readonly groups = new Map<string, HTMLElement>();
@@ -146,7 +147,8 @@ export class Controls {
     };
     this.raceOn.addEventListener('change', () => on.race(this.raceOn.checked ? seconds() : undefined));
     this.raceSeconds.addEventListener('change', () => on.race(seconds()));
-    g.append(labeled('race', this.raceOn), labeled('s', this.raceSeconds));
+    this.raceBudget = labeled('s', this.raceSeconds, 'Every panel\'s budget in seconds');
+    g.append(labeled('race', this.raceOn), this.raceBudget);
     return g;
   }
 
@@ -158,7 +160,7 @@ export class Controls {
     const racing = st.race !== undefined;
     this.play.textContent = racing ? (s.playing ? 'Stop' : 'Race') : s.playing ? 'Pause' : 'Play';
     this.raceOn.checked = racing;
-    this.raceSeconds.hidden = !racing;
+    if (this.raceBudget) this.raceBudget.hidden = !racing;
     if (document.activeElement !== this.raceSeconds) this.raceSeconds.value = String(st.race ?? RACE_RANGE.default);
     this.play.setAttribute('aria-pressed', String(s.playing));
     this.count.value = String(st.panels.length);

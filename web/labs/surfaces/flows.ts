@@ -135,7 +135,7 @@ const CONFORMAL: FlowUi = {
     { key: 'tau', kind: 'number', label: 'τ (conformal)', title: 'Conformal step τ in curvature space, in (0, 1); a refused step is retried with τ halved',
       default: flow('conformal')?.default_step ?? 0.5, min: 0.01, max: 0.99 },
     { key: 'eigen', kind: 'choice', label: 'eigen', title: 'How the smallest eigenvector of the Dirac operator is found', default: EIGEN_METHOD.default, choices: choices(EIGEN_METHOD) },
-    { key: 'cons', kind: 'choice', label: 'constraints', title: 'Which constraints ρ̇ keeps (for the conformal panels that choose none in their header): off {1, N} (no translation or uniform scaling) and, on handles, the period conditions; the others are for comparison (seed Figure 2)',
+    { key: 'cons', kind: 'choice', label: 'default constraints', title: 'Which constraints ρ̇ keeps (for the conformal panels that choose none in their header): off {1, N} (no translation or uniform scaling) and, on handles, the period conditions; the others are for comparison (seed Figure 2)',
       default: CONFORMAL_CONSTRAINTS.default, choices: choices(CONFORMAL_CONSTRAINTS),
       // `cons=0` (constraints off) of earlier links: the closest set is no {1, N} projection
       aliases: { '0': 'conformal-no-projection', '1': CONFORMAL_CONSTRAINTS.default } },
