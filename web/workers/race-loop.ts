@@ -1,4 +1,4 @@
-// The race's budget rule (seed Figure 3, docs/flows.md#flows-figure-3), shared by the lab's flow
+// The race's budget rule (seed Figure 3, docs/flows.md#flows-race-lab), shared by the lab's flow
 // worker and its tests: step until `seconds` of step time are spent, never starting a step whose
 // predicted time (the last step's) would end more than 10 % past the budget, at least one step.
 // The time counted is the flow's own step time (as `decflow race` counts it), not the drawing.

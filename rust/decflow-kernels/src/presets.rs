@@ -102,7 +102,7 @@ decflow_core::named_choice! {
                 tau: Some(0.5), mcf_step: None, color: "checker", race_seconds: None,
             } },
         /// Seed Figure 3: the same wall-clock budget for every flow, each at its own largest
-        /// stable step (docs/flows.md#flows-figure-3).
+        /// stable step (docs/flows.md#flows-race-lab).
         Figure3 { name: "figure-3", label: "Figure 3: the race, equal wall-clock time per flow",
             description: "Implicit cotan MCF, conformal flow and explicit MCF on the bumpy torus for 10 s each, each at its largest stable step.",
             spec: SurfacePresetSpec {

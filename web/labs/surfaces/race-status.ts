@@ -1,4 +1,4 @@
-// A panel's race read-out (seed Figure 3, docs/flows.md#flows-figure-3): the budget running down
+// A panel's race read-out (seed Figure 3, docs/flows.md#flows-race-lab): the budget running down
 // and the steps taken while it races, then the final W and QC. Tests and scripts read the
 // element `.race-status`: `data-race` (running | done | stopped | cancelled), `data-steps`,
 // `data-seconds`, `data-willmore`, `data-qc-mean`. DOM only; the budget itself is counted by the

@@ -1,7 +1,7 @@
 // The Surfaces lab's runner: every panel steps in lockstep (one step each, then the next frame),
 // while playing; Step runs one, Cancel stops a long step in every panel. Play stops by itself once
 // no panel can go on (each failed or converged). In race mode (settings.race; seed Figure 3,
-// docs/flows.md#flows-figure-3) Play starts the race instead: every panel from the input for the
+// docs/flows.md#flows-race-lab) Play starts the race instead: every panel from the input for the
 // same budget, each at its own pace; pausing stops the race, playing again replays it.
 import type { FlowPanel } from './flow-panel';
 import type { SurfaceStore } from './state';
