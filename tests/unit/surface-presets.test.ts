@@ -10,6 +10,7 @@ import { PRESETS, expandPreset } from '../../web/labs/surfaces/presets';
 import { COLOR_NAMES, MAX_PANELS } from '../../web/labs/surfaces/settings';
 import { formatPanel, parsePanel, readParams, writeParams } from '../../web/labs/surfaces/url';
 import { RACE_OVERRUN, race, startAnother } from '../../web/workers/race-loop';
+import { raceReport } from '../../web/workers/race-stepper';
 
 const read = (q: string) => readParams(new URLSearchParams(q), exampleDefaults);
 const write = (s: ReturnType<typeof read>['settings']) => writeParams(s, exampleDefaults);
@@ -135,5 +136,12 @@ describe('the race budget rule (web/workers/race-loop.ts)', () => {
       done: () => {},
     });
     expect(end).toMatchObject({ steps: 2, stopped: 'the step was refused' });
+  });
+});
+
+describe("a RaceFlow step report as the panel's numbers", () => {
+  it("keeps the race's own numbers over the inner flow's report", () => {
+    const r = raceReport(JSON.stringify({ flow: 'cotan', step: 4, step_used: 0.02, willmore: 12.5, volume: 1, area: 2, qc_mean: 1.1, report: { willmore: 99, solver: 'direct', qc_max: 1.4 } }));
+    expect(r).toMatchObject({ step: 4, step_used: 0.02, willmore: 12.5, qc_mean: 1.1, solver: 'direct', qc_max: 1.4 });
   });
 });

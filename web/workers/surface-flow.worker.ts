@@ -5,11 +5,13 @@
 // and goes on at the smaller step.
 // The kernels come as the page's compiled WebAssembly.Module in the first 'init' message.
 // Cancelling = the page terminates this worker and starts a fresh one from the last state it received.
-import init, { SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
+import init, * as wasm from '../pkg/kernels/decflow_wasm.js';
+import { Mesh, SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 import type { ErrorCodeName } from '../generated/choices';
 import { initWasm, initWasmModule } from '../wasm/load';
 import { race } from './race-loop';
+import { raceReport, raceSummary, type RaceFlowClass, type RaceFlowLike } from './race-stepper';
 import type { ColorField, FlowReport, FromWorker, RaceSummary, ToWorker } from './surface-flow-protocol';
 
 /** The kernels, instantiated from the page's compiled module when the first message brings one
@@ -21,6 +23,12 @@ let flow: SurfaceFlow | undefined;
 let h2 = 1;
 /** The race entry of the last init (the flow's name in a race summary). */
 let raceEntry = '';
+/** The faces of the last init (a race builds its own flow on them). */
+let faces: Uint32Array = new Uint32Array(0);
+/** The kernels' RaceFlow (its own largest stable step per flow), when this build has it. */
+const RaceFlow = (wasm as unknown as { RaceFlow?: RaceFlowClass }).RaceFlow;
+/** The race's flow while one runs (positions come from it). */
+let racer: RaceFlowLike | undefined;
 /** Adaptive runs: the step that worked last (it only ever shrinks; a new init resets it). */
 let kept = Infinity;
 const post = (m: FromWorker, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
@@ -40,8 +48,9 @@ function field(kind: ColorField): Float32Array | undefined {
 
 /** Post one step's report and the positions (and the colour field) to the page. */
 function sendStep(report: FlowReport, colorMap: ColorField): void {
-  const positions = flow!.positions();
-  const f = field(colorMap);
+  const positions = racer ? racer.positions() : flow!.positions();
+  // the race's flow has no colour fields: its steps are drawn plain or textured
+  const f = racer ? undefined : field(colorMap);
   post({ type: 'step', report, positions, field: f }, f ? [positions.buffer, f.buffer] : [positions.buffer]);
 }
 
@@ -62,6 +71,9 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       flow?.free();
       kept = Infinity;
       raceEntry = m.race ?? m.options.flow;
+      faces = m.faces;
+      racer?.free();
+      racer = undefined;
       flow = new SurfaceFlow(m.positions, m.faces, JSON.stringify(m.options));
       const state = JSON.parse(flow.state()) as FlowReport;
       h2 = state.h2 ?? h2;
@@ -72,7 +84,8 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
         const t0 = performance.now();
         let report: FlowReport;
         try {
-          report = stepOnce(m);
+          // after a race, Step goes on with the race's flow
+          report = racer ? raceReport(racer.step()) : stepOnce(m);
         } catch (e) {
           post(failure(e, i));
           return;
@@ -84,10 +97,19 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       post({ type: 'done', steps: m.steps });
     } else if (m.type === 'race') {
       if (!flow) throw new Error('no mesh loaded');
+      if (RaceFlow) {
+        racer?.free();
+        const mesh = Mesh.fromArrays(flow.positions(), faces);
+        try {
+          racer = new RaceFlow(mesh, flow.positions(), raceEntry);
+        } finally {
+          mesh.free();
+        }
+      }
       let lastReport: FlowReport | undefined;
       const sizes: number[] = [];
       const end = await race(m.seconds, {
-        step: () => stepOnce(m),
+        step: () => (racer ? raceReport(racer.step()) : stepOnce(m)),
         now: () => performance.now(),
         done: (report, seconds, spent) => {
           lastReport = { ...report, seconds, race_spent: spent };
@@ -97,7 +119,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
         },
       });
       const r = lastReport ?? (JSON.parse(flow.state()) as FlowReport);
-      const summary: RaceSummary = {
+      const summary: RaceSummary = racer ? raceSummary(racer, end.seconds, end.stopped) : {
         flow: raceEntry,
         steps: end.steps,
         seconds: end.seconds,
