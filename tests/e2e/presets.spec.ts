@@ -17,7 +17,7 @@ test('figure-2: the preset opens the constrained / no-handles comparison and the
   await expect(page.locator('.flow-panel')).toHaveCount(2);
   // the link now spells the preset out, so a copy reproduces it
   await expect(page).toHaveURL(/mesh=bumpy-torus/);
-  await expect(page).toHaveURL(/ops=conformal%3Aconformal-constrained%2Cconformal%3Aconformal-no-handles|ops=conformal:conformal-constrained,conformal:conformal-no-handles/);
+  await expect(page).toHaveURL(/ops=conformal:conformal-constrained,conformal:conformal-no-handles/);
   await expect(page).toHaveURL(/color=checker/);
   expect(page.url()).not.toMatch(/preset=/);
   await expect(panel(page, 0)).toHaveAttribute('data-variant', 'conformal-constrained');

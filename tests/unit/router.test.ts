@@ -17,4 +17,10 @@ describe('hash routes', () => {
     expect(parseHash(formatHash(r)).params.toString()).toBe(r.params.toString());
     expect(formatHash({ lab: 'curves', params: new URLSearchParams() })).toBe('#/curves');
   });
+  it('keeps panel lists readable (commas and colons unescaped) and still round-trips them', () => {
+    const p = new URLSearchParams({ ops: 'cotan,conformal:no-handles', mesh: 'bumpy-torus' });
+    const h = formatHash({ lab: 'surfaces', params: p });
+    expect(h).toBe('#/surfaces?ops=cotan,conformal:no-handles&mesh=bumpy-torus');
+    expect(parseHash(h).params.get('ops')).toBe('cotan,conformal:no-handles');
+  });
 });

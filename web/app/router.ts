@@ -25,7 +25,7 @@ export function parseHash(hash: string, ids: readonly LabName[] = LAB_IDS): Rout
 
 /** The hash for a route; parameters are omitted when empty. */
 export function formatHash(route: Route): string {
-  // Commas are legal in a fragment; keep lists such as ops=cotan,umbrella readable.
-  const qs = route.params.toString().replace(/%2C/gi, ',');
+  // Commas and colons are legal in a fragment; keep lists such as ops=cotan,conformal:no-handles readable.
+  const qs = route.params.toString().replace(/%2C/gi, ',').replace(/%3A/gi, ':');
   return `#/${route.lab}${qs ? `?${qs}` : ''}`;
 }
