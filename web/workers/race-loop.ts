@@ -1,8 +1,8 @@
-// The race's budget rule (seed Figure 3, docs/flows.md#flows-race-lab), shared by the lab's flow
-// worker and its tests: step until `seconds` of step time are spent, never starting a step whose
-// predicted time (the last step's) would end more than 10 % past the budget, at least one step.
-// The time counted is the flow's own step time (as `decflow race` counts it), not the drawing.
-// Pure: the clock, the step and the report sink are passed in.
+// The race's budget rule (seed Figure 3, docs/flows.md#flows-race), the one `decflow race` uses,
+// shared by the lab's flow worker and its tests: the flow's set-up counts, then another step while
+// the time spent is under the budget and a step as long as the longest so far would not end more
+// than 10 % past it, at least one step. The time counted is the flow's own computing (set-up and
+// steps), not the drawing between steps. Pure: the clock, the step and the report sink are passed in.
 
 /** How far past the budget a started step may be predicted to end (10 %). */
 export const RACE_OVERRUN = 0.1;
@@ -24,18 +24,19 @@ export interface RaceEnd {
   stopped?: string;
 }
 
-/** Whether to start another step, `spent` seconds in, the last step having taken `last`. */
-export function startAnother(budget: number, spent: number, last: number, steps: number): boolean {
+/** Whether to start another step, `spent` seconds in, the longest step so far having taken
+ *  `longest`. */
+export function startAnother(budget: number, spent: number, longest: number, steps: number): boolean {
   if (steps === 0) return true;
-  return spent < budget && spent + last <= budget * (1 + RACE_OVERRUN);
+  return spent < budget && spent + longest <= budget * (1 + RACE_OVERRUN);
 }
 
-/** Run the race of one flow for `budget` seconds of step time. */
-export async function race<R>(budget: number, r: RaceStep<R>): Promise<RaceEnd> {
-  let spent = 0;
-  let last = 0;
+/** Run the race of one flow for `budget` seconds, `setup` of them spent building the flow. */
+export async function race<R>(budget: number, r: RaceStep<R>, setup = 0): Promise<RaceEnd> {
+  let spent = setup;
+  let longest = 0;
   let steps = 0;
-  while (startAnother(budget, spent, last, steps)) {
+  while (startAnother(budget, spent, longest, steps)) {
     const t0 = r.now();
     let result: R;
     try {
@@ -43,7 +44,8 @@ export async function race<R>(budget: number, r: RaceStep<R>): Promise<RaceEnd> 
     } catch (e) {
       return { steps, seconds: spent, stopped: e instanceof Error ? e.message : String(e) };
     }
-    last = (r.now() - t0) / 1000;
+    const last = (r.now() - t0) / 1000;
+    longest = Math.max(longest, last);
     spent += last;
     steps += 1;
     await r.done(result, last, spent);

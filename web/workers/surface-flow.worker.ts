@@ -97,6 +97,8 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       post({ type: 'done', steps: m.steps });
     } else if (m.type === 'race') {
       if (!flow) throw new Error('no mesh loaded');
+      // the set-up counts in the flow's time, as `decflow race` counts it
+      const t0 = performance.now();
       if (RaceFlow) {
         racer?.free();
         const mesh = Mesh.fromArrays(flow.positions(), faces);
@@ -106,6 +108,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
           mesh.free();
         }
       }
+      const setup = (performance.now() - t0) / 1000;
       let lastReport: FlowReport | undefined;
       const sizes: number[] = [];
       const end = await race(m.seconds, {
@@ -117,7 +120,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
           sendStep(lastReport, m.colorMap);
           return new Promise((r) => setTimeout(r, 0));
         },
-      });
+      }, setup);
       const r = lastReport ?? (JSON.parse(flow.state()) as FlowReport);
       const summary: RaceSummary = racer ? raceSummary(racer, end.seconds, end.stopped) : {
         flow: raceEntry,

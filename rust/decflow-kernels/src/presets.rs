@@ -29,6 +29,10 @@ const fn mcf(l: LaplacianKind) -> PresetPanel {
     PresetPanel { flow: SurfaceFlowKind::Mcf, laplacian: Some(l), constraints: None }
 }
 
+const fn explicit_mcf(l: LaplacianKind) -> PresetPanel {
+    PresetPanel { flow: SurfaceFlowKind::ExplicitMcf, laplacian: Some(l), constraints: None }
+}
+
 /// What a [`SurfacePreset`] expands to.
 pub struct SurfacePresetSpec {
     /// The built-in example it runs on (at its default resolution).
@@ -102,12 +106,12 @@ decflow_core::named_choice! {
                 tau: Some(0.5), mcf_step: None, color: "checker", race_seconds: None,
             } },
         /// Seed Figure 3: the same wall-clock budget for every flow, each at its own largest
-        /// stable step (docs/flows.md#flows-race-lab).
+        /// stable step (docs/flows.md#flows-race).
         Figure3 { name: "figure-3", label: "Figure 3: the race, equal wall-clock time per flow",
             description: "Implicit cotan MCF, conformal flow and explicit MCF on the bumpy torus for 10 s each, each at its largest stable step.",
             spec: SurfacePresetSpec {
                 mesh: SurfaceExample::BumpyTorus,
-                panels: &[mcf(LaplacianKind::Cotan), conformal(ConstraintSet::Constrained), mcf(LaplacianKind::Umbrella)],
+                panels: &[mcf(LaplacianKind::Cotan), conformal(ConstraintSet::Constrained), explicit_mcf(LaplacianKind::Cotan)],
                 tau: None, mcf_step: None, color: "checker", race_seconds: Some(10.0),
             } },
     }
@@ -147,5 +151,6 @@ mod tests {
         let f3 = v["choices"].as_array().unwrap().iter().find(|c| c["name"] == "figure-3").unwrap();
         assert_eq!(f3["race_seconds"], 10.0);
         assert_eq!(f3["panels"][0]["laplacian"], "cotan");
+        assert_eq!(f3["panels"][2]["flow"], "explicit-mcf");
     }
 }

@@ -5,7 +5,7 @@
 // panel) and never said twice. Pure.
 import { ERROR_CODE, entry, type ErrorCodeName, type LaplacianName } from '../../generated/choices';
 import type { FlowFailure } from './flow-worker';
-import { FLOWS, type ParamValues } from './flows';
+import type { ParamValues } from './flows';
 import type { PanelSpec } from './settings';
 
 export interface StopContext {
@@ -54,6 +54,14 @@ function mcfAdvice(code: ErrorCodeName | undefined, ctx: StopContext, retry: boo
   return undefined;
 }
 
+/** Explicit MCF: its step is a fraction of the stable limit (docs/mcf.md#mcf-explicit). */
+function explicitAdvice(code: ErrorCodeName | undefined, ctx: StopContext, retry: boolean): string | undefined {
+  const frac = Number(ctx.params.frac);
+  if (retry && frac > 1) return `the step is ${frac} times the stable limit: forward Euler blows up above 1 (try 0.9)`;
+  if (retry) return `try a smaller fraction of the stable limit (${frac} now)`;
+  return mcfAdvice(code, ctx, false);
+}
+
 function conformalAdvice(code: ErrorCodeName | undefined, ctx: StopContext, retry: boolean): string | undefined {
   switch (code) {
     case 'has-boundary':
@@ -85,7 +93,8 @@ export function stopMessage(f: FlowFailure, ctx: StopContext): StopMessage {
   }
   const label = f.code ? entry(ERROR_CODE, f.code)?.label : undefined;
   const headline = `${label && !what.toLowerCase().includes(label) ? `${label}: ` : ''}${what}`;
-  const advice = FLOWS[ctx.panel.flow].name === 'mcf' ? mcfAdvice(f.code, ctx, f.retrySmallerStep) : conformalAdvice(f.code, ctx, f.retrySmallerStep);
+  const advice =
+    ctx.panel.flow === 'conformal' ? conformalAdvice(f.code, ctx, f.retrySmallerStep) : ctx.panel.flow === 'explicit-mcf' ? explicitAdvice(f.code, ctx, f.retrySmallerStep) : mcfAdvice(f.code, ctx, f.retrySmallerStep);
   return { kind: 'failed', headline, advice };
 }
 

@@ -40,6 +40,14 @@ export function panelHelp(spec: PanelSpec, v: ParamValues = {}): HelpEntry {
       doc: MCF_DOC[spec.laplacian] ?? 'mcf.md#mcf-laplacians',
     };
   }
+  if (spec.flow === 'explicit-mcf') {
+    return {
+      panel: panelTitle(spec, v),
+      text: 'Explicit (forward Euler) MCF with the same Laplacian: its step is a fraction of the stable limit 2/λ_max(M⁻¹L), which shrinks like h², so in the same time it barely moves where implicit MCF takes large steps.',
+      seed: '§2 and the Figure 3 comparison (explicit flows at their maximum stable step)',
+      doc: 'mcf.md#mcf-explicit',
+    };
+  }
   const cons = variantValue(spec.flow, spec, v);
   return {
     panel: panelTitle(spec, v),
