@@ -7,6 +7,14 @@ import { pixelDiff, pixelStats } from './pixels';
 
 const panel = (page: Page | Locator, i: number) => page.locator(`.flow-panel[data-panel="${i}"]`);
 
+/** Screenshots of the canvases, each clipped to the size they share (panels can differ by a pixel). */
+async function shots(page: Page, canvases: Locator[]): Promise<Buffer[]> {
+  const boxes = await Promise.all(canvases.map(async (c) => (await c.boundingBox())!));
+  const width = Math.floor(Math.min(...boxes.map((b) => b.width)));
+  const height = Math.floor(Math.min(...boxes.map((b) => b.height)));
+  return Promise.all(boxes.map((b) => page.screenshot({ clip: { x: Math.ceil(b.x), y: Math.ceil(b.y), width: width - 1, height: height - 1 } })));
+}
+
 async function drawn(canvas: Locator) {
   await expect.poll(async () => Number(await canvas.getAttribute('data-frames')), { timeout: 30_000 }).toBeGreaterThan(0);
 }
@@ -29,18 +37,21 @@ test('figure-2: the preset opens the constrained / no-handles comparison and the
     await drawn(c);
     await expect(c).toHaveAttribute('data-shading', 'checker');
   }
-  const before = await Promise.all(canvases.map((c) => c.screenshot()));
-  // the same input in both: the two views start alike
-  expect(pixelDiff(before[0], before[1])).toBeLessThan(0.02);
+  const before = await shots(page, canvases);
+  // the same input in both: the two views start alike (up to the checker's edges at sub-pixel offsets)
+  const start = pixelDiff(before[0], before[1]);
+  expect(start).toBeLessThan(0.1);
   await page.click('#surface-play');
   await expect.poll(async () => Number(await panel(page, 1).getAttribute('data-steps')), { timeout: 40_000 }).toBeGreaterThanOrEqual(3);
   await page.waitForTimeout(3000);
   await page.click('#surface-play');
-  const after = await Promise.all(canvases.map((c) => c.screenshot()));
+  const after = await shots(page, canvases);
   for (const shot of after) expect(pixelStats(shot).covered).toBeGreaterThan(0.05);
   // both moved, and the unconstrained checkerboard no longer matches the constrained one
   expect(pixelDiff(before[0], after[0])).toBeGreaterThan(0.01);
-  expect(pixelDiff(after[0], after[1])).toBeGreaterThan(0.02);
+  const end = pixelDiff(after[0], after[1]);
+  console.log(`figure-2 pixel difference between the panels: ${start.toFixed(3)} at the start, ${end.toFixed(3)} after playing`);
+  expect(end).toBeGreaterThan(Math.max(2 * start, start + 0.05));
   const qc = await Promise.all([0, 1].map(async (i) => Number(await panel(page, i).locator('[data-metric="qc_mean"]').getAttribute('data-value'))));
   expect(qc[1]).toBeGreaterThan(qc[0]);
 });

@@ -6,7 +6,7 @@
 
 use crate::surface::SurfaceFlowKind;
 use decflow_conformal::ConstraintSet;
-use decflow_core::{ChoiceMetadata, NamedChoice};
+use decflow_core::ChoiceMetadata;
 use decflow_dec::generate::examples::SurfaceExample;
 use decflow_dec::operators::laplacian::LaplacianKind;
 use serde_json::{json, Map, Value};
