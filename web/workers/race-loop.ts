@@ -1,7 +1,7 @@
 // The race's budget rule (seed Figure 3, docs/flows.md#flows-race), the one `decflow race` uses,
 // shared by the lab's flow worker and its tests: the flow's set-up counts, then another step while
-// the time spent is under the budget and a step as long as the longest so far would not end more
-// than 10 % past it, at least one step. The time counted is the flow's own computing (set-up and
+// the time spent is under the budget and a step as long as the last one would not end more than
+// 10 % past it (the first steps are the slowest, so the last predicts best), at least one step. The time counted is the flow's own computing (set-up and
 // steps), not the drawing between steps. Pure: the clock, the step and the report sink are passed in.
 
 /** How far past the budget a started step may be predicted to end (10 %). */
@@ -24,19 +24,18 @@ export interface RaceEnd {
   stopped?: string;
 }
 
-/** Whether to start another step, `spent` seconds in, the longest step so far having taken
- *  `longest`. */
-export function startAnother(budget: number, spent: number, longest: number, steps: number): boolean {
+/** Whether to start another step, `spent` seconds in, the last step having taken `last`. */
+export function startAnother(budget: number, spent: number, last: number, steps: number): boolean {
   if (steps === 0) return true;
-  return spent < budget && spent + longest <= budget * (1 + RACE_OVERRUN);
+  return spent < budget && spent + last <= budget * (1 + RACE_OVERRUN);
 }
 
 /** Run the race of one flow for `budget` seconds, `setup` of them spent building the flow. */
 export async function race<R>(budget: number, r: RaceStep<R>, setup = 0): Promise<RaceEnd> {
   let spent = setup;
-  let longest = 0;
+  let last = 0;
   let steps = 0;
-  while (startAnother(budget, spent, longest, steps)) {
+  while (startAnother(budget, spent, last, steps)) {
     const t0 = r.now();
     let result: R;
     try {
@@ -44,8 +43,7 @@ export async function race<R>(budget: number, r: RaceStep<R>, setup = 0): Promis
     } catch (e) {
       return { steps, seconds: spent, stopped: e instanceof Error ? e.message : String(e) };
     }
-    const last = (r.now() - t0) / 1000;
-    longest = Math.max(longest, last);
+    last = (r.now() - t0) / 1000;
     spent += last;
     steps += 1;
     await r.done(result, last, spent);
