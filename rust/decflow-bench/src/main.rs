@@ -8,6 +8,9 @@ fn main() {
     let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).cloned();
     let reps: usize = value("--reps").and_then(|s| s.parse().ok()).unwrap_or(7).max(1);
     let filter = value("--filter").unwrap_or_default();
+    if let Some(n) = value("--threads").and_then(|s| s.parse().ok()) {
+        decflow_kernels::solve::parallel::set_threads(n);
+    }
     for case in decflow_bench::CASES.iter().filter(|c| c.name.contains(&filter)) {
         let mut b = (case.setup)();
         let warm = b.run(); // warm-up iteration, not timed

@@ -177,7 +177,7 @@ impl CholeskySolver {
             CholeskySymbolicParams::default(),
         )
         .map_err(|e| SolveError::Analysis(format!("{e:?}")))?;
-        let req = sym.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default());
+        let req = sym.factorize_numeric_llt_scratch::<f64>(crate::parallel::par(), Default::default());
         // the factor is the big allocation (1.3 GB for a 2.1M-vertex cotan system): release the
         // old one first, then allocate fallibly so that a mesh too large for the memory left
         // gets an error, not an abort
@@ -242,7 +242,7 @@ impl CholeskySolver {
             mat,
             Side::Lower,
             LltRegularization::default(),
-            Par::Seq,
+            crate::parallel::par(),
             MemStack::new(mem),
             Default::default(),
         );
@@ -283,7 +283,7 @@ impl CholeskySolver {
         }
         let need_new = !matches!(&self.solve_mem, Some((k, _)) if *k == ncols);
         if need_new {
-            let req = sym.solve_in_place_scratch::<f64>(ncols, Par::Seq);
+            let req = sym.solve_in_place_scratch::<f64>(ncols, crate::parallel::par());
             let buf = MemBuffer::try_new(req).map_err(|_| SolveError::OutOfMemory {
                 what: "the Cholesky solve workspace",
                 bytes: req.size_bytes(),
@@ -292,7 +292,7 @@ impl CholeskySolver {
         }
         let (_, mem) = self.solve_mem.as_mut().expect("allocated above");
         let x = MatMut::from_column_major_slice_mut(rhs, n, ncols);
-        LltRef::new(sym, &self.l_values).solve_in_place_with_conj(Conj::No, x, Par::Seq, MemStack::new(mem));
+        LltRef::new(sym, &self.l_values).solve_in_place_with_conj(Conj::No, x, crate::parallel::par(), MemStack::new(mem));
         self.stats.solves += 1;
         Ok(())
     }

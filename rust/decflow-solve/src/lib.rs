@@ -17,6 +17,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(x > 0.0)` is meant to be true for NaN
 
 mod choice;
+pub mod parallel;
 mod cholesky;
 mod error;
 pub mod gram_schmidt;
