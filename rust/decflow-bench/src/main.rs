@@ -2,7 +2,8 @@
 //! Prints one JSON line per case (name, reps, median/min ms) for `npm run bench` to tabulate.
 //! The native-only cases ([`decflow_bench::NATIVE_ONLY`]) run only when `--filter` names them, once
 //! by default (`--reps` still applies), and add `peak_rss_mb`: the process's peak resident memory
-//! (VmHWM) after the case, set-up included.
+//! (VmHWM) after the case, set-up included. `--threads N` lets faer's Cholesky use N threads (built
+//! with the `parallel` feature only; docs/solvers.md#solve-threads).
 
 use std::time::Instant;
 
@@ -11,6 +12,9 @@ fn main() {
     let value = |flag: &str| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).cloned();
     let reps: usize = value("--reps").and_then(|s| s.parse().ok()).unwrap_or(7).max(1);
     let filter = value("--filter").unwrap_or_default();
+    if let Some(n) = value("--threads").and_then(|s| s.parse().ok()) {
+        decflow_kernels::solve::parallel::set_threads(n);
+    }
     let native_only = decflow_bench::NATIVE_ONLY.iter().filter(|c| !filter.is_empty() && c.name.contains(&filter));
     for (case, big) in decflow_bench::CASES
         .iter()
