@@ -10,8 +10,15 @@ import { MAX_INPUT_BYTES } from './io.mjs';
 import { choose, factors, gigabytes, minObjBytes, smallestTooLarge, wasmBytes, WASM_LIMIT_BYTES } from './memory.mjs';
 import { builtBinary, runBinary } from './native.mjs';
 
-/** The commands that factor a matrix, each with its options (the command module's ARGS). */
-export const FACTORING = new Set(['mcf', 'conformal', 'hodge', 'poisson']);
+/** The commands that factor a matrix, each with what it factors. */
+export const FACTORING = new Set(
+  Object.keys({
+    mcf: 'the system (M + tL) of a direct step',
+    conformal: 'E(ρ) and the cotan Poisson system',
+    hodge: 'the Hodge Laplacians of 0- and 2-forms',
+    poisson: 'the cotan Laplacian',
+  }),
+);
 
 /** Vertex lines (`v x y z`) in OBJ bytes. */
 export function countVertices(buf) {

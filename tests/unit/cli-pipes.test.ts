@@ -42,6 +42,7 @@ const CASES: Record<string, { args: () => string[]; big: boolean }> = {
   info: { args: () => ['info', path('unreferenced.obj')], big: true },
   mcf: { args: () => ['mcf', path('torus-12x8.obj'), '--step', '1e-4', '--steps', '400'], big: true },
   conformal: { args: () => ['conformal', path('torus-12x8.obj'), '--step', '0.05', '--steps', '200'], big: true },
+  preset: { args: () => ['preset', 'figure-3'], big: false },
   // the steps capped, so two runs take the same steps whatever the machine's speed
   race: { args: () => ['race', path('torus-12x8.obj'), '--seconds', '60', '--max-steps', '3'], big: false },
   curve: { args: () => ['curve', path('curve.json'), '--flow', 'isometric-closed', '--step', '0.1', '--steps', '3'], big: true },

@@ -34,7 +34,7 @@ use faer::sparse::linalg::cholesky::{
     SymmetricOrdering,
 };
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
-use faer::{Conj, MatMut, Par, Side};
+use faer::{Conj, MatMut, Side};
 use nalgebra::DMatrix;
 use nalgebra_sparse::CscMatrix;
 
