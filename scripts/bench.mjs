@@ -16,10 +16,11 @@ import { ROOT, RUST, capture, log, must, run } from './lib.mjs';
 
 const references = process.argv.includes('--references');
 // `--io`: only the OBJ-in rows (bench/obj-io.mjs: the 76 MB torus, reader / edges / diagnostics /
-// `decflow info`, with libigl's reader under --references)
+// `decflow info`, with libigl's reader under --references), then the same file opened in the
+// browser (bench/obj-drop.mjs: choose → first frame / report / flow set up; not with --no-browser)
 const io = process.argv.includes('--io');
 const noBytes = process.argv.includes('--no-bytes');
-const passthrough = process.argv.slice(2).filter((a) => a !== '--references' && a !== '--no-bytes' && a !== '--io');
+const passthrough = process.argv.slice(2).filter((a) => a !== '--references' && a !== '--no-bytes' && a !== '--io' && a !== '--no-browser');
 const filterAt = passthrough.indexOf('--filter');
 const bytes = !noBytes && (filterAt < 0 || 'bytes'.includes(passthrough[filterAt + 1] ?? ''));
 const onlyBytes = bytes && filterAt >= 0 && passthrough[filterAt + 1] === 'bytes';
@@ -74,7 +75,14 @@ if (onlyBytes) {
 await buildWasm({ only: 'decflow-wasm' });
 if (io) {
   const py = references ? ['--references', process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv())] : [];
-  process.exit(await run(process.execPath, [join(ROOT, 'bench', 'obj-io.mjs'), ...passthrough, ...py], { cwd: ROOT }));
+  const code = await run(process.execPath, [join(ROOT, 'bench', 'obj-io.mjs'), ...passthrough, ...py], { cwd: ROOT });
+  if (code !== 0 || process.argv.includes('--no-browser')) process.exit(code);
+  // the browser row: the same file opened in the optimised static build (bench/obj-drop.mjs)
+  await buildSite({ optimize: true });
+  const drop = parse(await collect(process.execPath, [join(ROOT, 'bench', 'obj-drop.mjs'), join(ROOT, '.cache', 'torus-1m-6.obj'), ...passthrough], { cwd: ROOT }));
+  console.log('\nbrowser, headless Chromium (bench/obj-drop.mjs), target first frame ≤ 2000 ms:');
+  for (const r of drop) console.log(`| ${r.name} | ${r.median_ms.toFixed(0)} ms | runs ${r.runs.join(', ')} |`);
+  process.exit(0);
 }
 log('native cases (cargo run --release -p decflow-bench)');
 const native = parse(await collect('cargo', ['run', '--quiet', '--release', '-p', 'decflow-bench', '--', ...passthrough], { cwd: RUST }));

@@ -5,6 +5,9 @@ export interface FileDropOptions {
   accept: string;
   label: string;
   onFile(name: string, bytes: Uint8Array): void;
+  /** Take the chosen file instead of having it read here (the caller reads it, e.g. with
+   *  `readFileWithProgress`); `onFile` is then not called. */
+  onPick?(file: File): void;
   /** Refuse larger files before reading them (memory stays bounded). */
   maxBytes?: number;
   onError?(message: string): void;
@@ -27,7 +30,8 @@ export function attachFileDrop(target: HTMLElement, opts: FileDropOptions): HTML
       opts.onError?.(`${file.name}: the file is ${Math.round(file.size / 2 ** 20)} MB; the limit is ${Math.round(opts.maxBytes / 2 ** 20)} MB`);
       return;
     }
-    opts.onFile(file.name, new Uint8Array(await file.arrayBuffer()));
+    if (opts.onPick) opts.onPick(file);
+    else opts.onFile(file.name, new Uint8Array(await file.arrayBuffer()));
   };
   input.addEventListener('change', () => {
     void read(input.files?.[0]);
@@ -46,4 +50,22 @@ export function attachFileDrop(target: HTMLElement, opts: FileDropOptions): HTML
   const wrap = document.createElement('span');
   wrap.append(button, input);
   return wrap;
+}
+
+/** The bytes of `file`, read in chunks with `onFraction(read / size)` after each (0 to 1), into
+ *  one buffer of the file's size (no copy at the end). */
+export async function readFileWithProgress(file: File, onFraction: (f: number) => void): Promise<Uint8Array> {
+  const out = new Uint8Array(file.size);
+  const reader = file.stream().getReader();
+  let at = 0;
+  onFraction(0);
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    if (at + value.length > out.length) throw new Error(`${file.name} changed while it was read`);
+    out.set(value, at);
+    at += value.length;
+    onFraction(out.length ? at / out.length : 1);
+  }
+  return at === out.length ? out : out.subarray(0, at);
 }

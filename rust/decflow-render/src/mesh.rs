@@ -35,8 +35,9 @@ pub struct MeshBuffers {
     pub texcoords: wgpu::Buffer,
     pub indices: wgpu::Buffer,
     pub index_count: u32,
-    pub edges: wgpu::Buffer,
-    pub edge_count: u32,
+    /// The wireframe's line list and its index count, made on first use ([`Self::require_edges`]):
+    /// most views never draw it, and for a 2M-triangle mesh it is 0.2 s of the main thread.
+    edges: Option<(wgpu::Buffer, u32)>,
     pub tex: TexCoords,
     /// Kept for the normals of later position updates.
     triangles: Vec<u32>,
@@ -97,7 +98,6 @@ impl MeshBuffers {
         let (tex, coords) =
             if uvs.is_empty() { (TexCoords::Solid, solid_coords(positions)) } else { (TexCoords::Uv, uv_coords(uvs)) };
         let weld = Weld::new(weld, n)?;
-        let edges = weld.as_ref().map_or_else(|| edge_list(indices), |w| w.edges(indices));
         let buffer = |label: &str, contents: &[u8], usage: wgpu::BufferUsages| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
@@ -108,13 +108,29 @@ impl MeshBuffers {
             texcoords: buffer("texcoords", bytemuck::cast_slice(&coords), vertex),
             indices: buffer("indices", bytemuck::cast_slice(indices), wgpu::BufferUsages::INDEX),
             index_count: indices.len() as u32,
-            edges: buffer("edges", bytemuck::cast_slice(&edges), wgpu::BufferUsages::INDEX),
-            edge_count: edges.len() as u32,
+            edges: None,
             tex,
             triangles: indices.to_vec(),
             weld,
             n_vertices: n,
         })
+    }
+
+    /// Makes the wireframe's line list (each edge once, the copies of a welded vertex as one) if
+    /// this is the first call.
+    pub fn require_edges(&mut self, device: &wgpu::Device) {
+        if self.edges.is_some() {
+            return;
+        }
+        let edges = self.weld.as_ref().map_or_else(|| edge_list(&self.triangles), |w| w.edges(&self.triangles));
+        let contents = bytemuck::cast_slice(&edges);
+        let b = device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some("edges"), contents, usage: wgpu::BufferUsages::INDEX });
+        self.edges = Some((b, edges.len() as u32));
+    }
+
+    /// The wireframe's line list and its index count, once [`Self::require_edges`] made it.
+    pub fn edges(&self) -> Option<(&wgpu::Buffer, u32)> {
+        self.edges.as_ref().map(|(b, n)| (b, *n))
     }
 
     /// New positions (same vertex count): rewrites the geometry stream only.

@@ -172,6 +172,9 @@ impl Viewer {
             _ => return Ok(()),
         };
         self.gpu.queue.write_buffer(&self.pipelines.globals, 0, bytemuck::bytes_of(&self.globals()));
+        if let (Some(mesh), true) = (&mut self.mesh, self.wireframe) {
+            mesh.require_edges(&self.gpu.device);
+        }
         let view = frame.texture.create_view(&wgpu::TextureViewDescriptor::default());
         let mut encoder =
             self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
@@ -201,10 +204,10 @@ impl Viewer {
                 pass.set_vertex_buffer(2, mesh.texcoords.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                 pass.draw_indexed(0..mesh.index_count, 0, 0..1);
-                if self.wireframe {
+                if let Some((buf, count)) = mesh.edges().filter(|_| self.wireframe) {
                     pass.set_pipeline(&self.pipelines.lines);
-                    pass.set_index_buffer(mesh.edges.slice(..), wgpu::IndexFormat::Uint32);
-                    pass.draw_indexed(0..mesh.edge_count, 0, 0..1);
+                    pass.set_index_buffer(buf.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..count, 0, 0..1);
                 }
             }
         }

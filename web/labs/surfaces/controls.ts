@@ -12,7 +12,8 @@ import type { SurfaceState } from './state';
 
 export interface ControlEvents {
   example(name: string): void;
-  file(name: string, bytes: Uint8Array): void;
+  /** A file was opened or dropped (the lab reads it, with progress). */
+  file(file: File): void;
   fileError(message: string): void;
   play(): void;
   step(): void;
@@ -96,7 +97,8 @@ export class Controls {
     const picker = attachFileDrop(root, {
       accept: '.obj,text/plain',
       label: 'Open OBJ…',
-      onFile: (n, b) => on.file(n, b),
+      onFile: () => {}, // onPick takes every file
+      onPick: (f) => on.file(f),
       maxBytes: 256 * 2 ** 20, // the kernels' OBJ limit (decflow_dec::obj::MAX_BYTES)
       onError: (m) => on.fileError(m),
     });

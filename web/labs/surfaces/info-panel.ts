@@ -73,3 +73,15 @@ export function renderInfoPanel(
     el.append(w);
   }
 }
+
+/** The info panel while `title`'s report is still being computed (a large file's diagnostics). */
+export function renderInfoPending(el: HTMLElement, title: string): void {
+  const h = document.createElement('h3');
+  h.textContent = title;
+  const summary = document.createElement('summary');
+  summary.append(h);
+  const p = document.createElement('p');
+  p.className = 'info-pending';
+  p.textContent = 'Checking the mesh (topology, genus, problems)…';
+  el.replaceChildren(summary, p);
+}

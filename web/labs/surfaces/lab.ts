@@ -10,13 +10,15 @@ import { Controls } from './controls';
 import { EXAMPLES, exampleDefaults, exampleTitle, exampleVertices, loadExample } from './examples';
 import { FlowPanel } from './flow-panel';
 import { FLOWS, FLOW_NAMES, type ParamValue } from './flows';
-import { renderInfoPanel } from './info-panel';
-import { LARGE_BYTES, LARGE_VERTICES, Progress } from './progress';
+import { renderInfoPanel, renderInfoPending } from './info-panel';
+import { readObjOffThread, type ReadObj } from './obj-reader';
+import { LARGE_BYTES, LARGE_VERTICES, painted, Progress } from './progress';
 import { Runner } from './runner';
 import { meshTexture, type ChartUv } from './texture';
 import type { SeamSplit } from '../../widgets/seams';
+import { readFileWithProgress } from '../../widgets/file-drop';
 import { DEFAULT_MESH, DEFAULT_PANELS, fileMesh, isFileMesh, type PanelSpec, type SurfaceSettings } from './settings';
-import { createSurfaceStore, type LoadedMesh, type SurfaceStore } from './state';
+import { createSurfaceStore, type LoadedMesh, type MeshInput, type SurfaceStore } from './state';
 import { readParams, writeParams } from './url';
 import { Views } from './views';
 
@@ -120,7 +122,7 @@ class SurfacesLabView {
   private makeControls(): Controls {
     return new Controls(this.root, {
       example: (id) => this.showExample(id),
-      file: (name, bytes) => this.loadObj(name, bytes),
+      file: (f) => this.openFile(f),
       fileError: (m) => this.note(m, true),
       dismiss: () => this.note(''),
       play: () => this.togglePlay(),
@@ -187,7 +189,7 @@ class SurfacesLabView {
   /** One more panel running `spec`: its view, the mesh drawn and loaded. */
   private async addPanel(spec: PanelSpec): Promise<void> {
     const p = new FlowPanel(this.panelsHost, this.panels.length, spec, () => this.panelChanged(p));
-    p.context = () => ({ params: this.settings().params, genus: this.store.get().mesh?.info.genus ?? null });
+    p.context = () => ({ params: this.settings().params, genus: this.store.get().mesh?.info?.genus ?? null });
     p.raceBudget = () => this.settings().race;
     p.syncSelects();
     if (p.index === 0) p.viewHost.id = 'surface-viewport';
@@ -238,49 +240,99 @@ class SurfacesLabView {
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
-  /** Every panel starts again on `mesh` (the kernels' Mesh, freed here), textured by its OBJ
-   *  texture coordinates or an example's `chart` (./texture). */
-  private async setMesh(title: string, mesh: Mesh, patch: Partial<SurfaceSettings>, chart?: ChartUv): Promise<void> {
+  /** The kernels' Mesh `mesh` (freed here) as the lab's input: its arrays, its report, its
+   *  texture (./texture: the OBJ's `vt` or an example's `chart`). */
+  private fromKernels(title: string, mesh: Mesh, chart?: ChartUv): MeshInput {
     const info = JSON.parse(mesh.infoJson()) as MeshInfo;
     const [positions, faces] = [mesh.positions, mesh.faces];
-    let texture: SeamSplit | undefined;
+    let texture: SeamSplit | undefined, textureError: string | undefined;
     try {
       texture = guard('texture coordinates', () => meshTexture(positions, faces, mesh, chart));
     } catch (e) {
-      // the mesh stays usable: its texture patterns fall back to the solid checker
-      this.note(`${title}: texture coordinates not used (${errorText(e)}); the texture patterns are a solid checker`, true);
+      textureError = errorText(e);
     }
-    const loaded: LoadedMesh = { title, positions, faces, info, texture };
     mesh.free();
+    return { title, positions, faces, texture, textureError, info };
+  }
+
+  /** Every panel starts again on `input`: drawn at once, its report in the info panel when it is
+   *  there (an OBJ's comes after its mesh, ./obj-reader), then each flow set up. */
+  private async setMesh(input: MeshInput, patch: Partial<SurfaceSettings>): Promise<void> {
+    const { title, positions, faces, texture, textureError, info } = input;
+    // the mesh stays usable without its texture: its patterns fall back to the solid checker
+    if (textureError) this.note(`${title}: texture coordinates not used (${textureError}); the texture patterns are a solid checker`, true);
+    const loaded: LoadedMesh = { title, positions, faces, texture, info: info instanceof Promise ? undefined : info };
     this.store.set({ playing: false, mesh: loaded, highlight: null, settings: { ...this.settings(), ...patch } });
     this.root.dataset.mesh = title;
-    renderInfoPanel(this.aside, title, info, (pr) => {
-      this.store.set({ highlight: pr });
-      this.panels.forEach((p) => this.draw(p, false));
-    });
+    delete this.root.dataset.meshInfo;
+    if (loaded.info) this.showInfo(loaded, loaded.info);
+    else {
+      renderInfoPending(this.aside, title);
+      (info as Promise<MeshInfo>).then(
+        (i) => this.store.get().mesh === loaded && this.showInfo(loaded, i),
+        (e) => this.store.get().mesh === loaded && this.note(`${title}: the mesh report failed (${errorText(e)}); the flows run without it`, true),
+      );
+    }
     for (const p of this.panels) {
       p.clear();
       p.flow.current = undefined;
       this.draw(p, true);
     }
+    performance.mark('decflow:mesh-drawn'); // every view has the mesh and asked for a frame
+    // the first frame is painted before the flows are set up (each gets a copy of the mesh)
+    await painted();
+    if (this.store.get().mesh !== loaded) return; // another mesh came meanwhile
     await Promise.all(this.panels.map((p) => p.load(loaded, this.settings().params)));
   }
 
-  /** Read an OBJ file and start every panel on it; a bad file keeps the previous mesh and says why. */
-  private loadObj(name: string, bytes: Uint8Array): void {
-    const mb = (bytes.length / 1e6).toFixed(1);
-    void this.loading(bytes.length >= LARGE_BYTES, `Reading ${name} (${mb} MB) and setting up the flows…`, async () => {
-      let mesh: Mesh;
+  /** The mesh report `info` of `loaded` in the info panel (its problems highlight in the views). */
+  private showInfo(loaded: LoadedMesh, info: MeshInfo): void {
+    loaded.info = info;
+    this.root.dataset.meshInfo = 'ready';
+    renderInfoPanel(this.aside, loaded.title, info, (pr) => {
+      this.store.set({ highlight: pr });
+      this.panels.forEach((p) => this.draw(p, false));
+    });
+  }
+
+  /** Read `file` (opened or dropped) with its progress on the bar, then load it (`loadObj`). */
+  private openFile(file: File): void {
+    const mb = (file.size / 1e6).toFixed(1);
+    const text = `Reading ${file.name} (${mb} MB)`;
+    void this.loading(file.size >= LARGE_BYTES, `${text}…`, async () => {
+      let bytes: Uint8Array;
       try {
-        mesh = guard('reading the OBJ file', () => this.kernels.Mesh.fromObjBytes(bytes));
+        bytes = await readFileWithProgress(file, (f) => this.progress.say(`${text}… ${Math.round(100 * f)} %`, f));
       } catch (e) {
-        // Bad input loses nothing: the previous mesh stays.
-        this.note(`${name}: ${errorText(e)}`, true);
+        this.note(`${file.name}: ${errorText(e)}`, true);
         return;
       }
-      this.note(`loaded ${name} (the file itself is not in a copied link: whoever opens it gets the file's name and opens the file)`);
-      await this.setMesh(name, mesh, { mesh: fileMesh(name), res: undefined });
+      await this.readObj(file.name, bytes);
     });
+  }
+
+  /** Load an OBJ file's bytes (a copy: the caller keeps its own), with the progress bar when large. */
+  private loadObj(name: string, bytes: Uint8Array): void {
+    const mb = (bytes.length / 1e6).toFixed(1);
+    void this.loading(bytes.length >= LARGE_BYTES, `Reading ${name} (${mb} MB)…`, () => this.readObj(name, bytes.slice()));
+  }
+
+  /** Parse `bytes` off the main thread (transferred) and start every panel on the mesh; a bad file
+   *  keeps the previous mesh and says why (the kernels' message names the line). */
+  private async readObj(name: string, bytes: Uint8Array): Promise<void> {
+    this.progress.say(`Parsing ${name}…`);
+    let read: ReadObj;
+    try {
+      read = await readObjOffThread(bytes);
+    } catch (e) {
+      // Bad input loses nothing: the previous mesh stays.
+      this.note(`${name}: ${errorText(e)}`, true);
+      return;
+    }
+    performance.mark('decflow:obj-parsed'); // user timing for bench/obj-drop.mjs
+    this.note(`loaded ${name} (the file itself is not in a copied link: whoever opens it gets the file's name and opens the file)`);
+    this.progress.say(`${name}: drawing it and setting up the flows…`);
+    await this.setMesh({ title: name, ...read }, { mesh: fileMesh(name), res: undefined });
   }
 
   /** Load an example; picked in the menu (`defaults`), its defaults replace the parameters, from a
@@ -293,7 +345,7 @@ class SurfacesLabView {
       this.note('');
       void this.loading(exampleVertices(id, r) >= LARGE_VERTICES, `Building the ${EXAMPLES[id]?.label ?? id} and setting up the flows…`, () => {
         const { mesh, chart } = loadExample(this.kernels, id, r);
-        return this.setMesh(exampleTitle(id, mesh.vertexCount), mesh, patch, chart);
+        return this.setMesh(this.fromKernels(exampleTitle(id, mesh.vertexCount), mesh, chart), patch);
       }).catch((e) => this.note(errorText(e), true));
     } catch (e) {
       this.note(errorText(e), true);

@@ -1,7 +1,7 @@
-// Progress while a large mesh is built or read and the flows are set up on it: an indeterminate
-// bar saying what is happening, over the panels. The work runs on the main thread (building an
-// example, parsing an OBJ) and in the workers (setting up each flow), so the bar is first given a
-// frame to be painted. Only work large enough to be noticed gets it (a small mesh loads at once,
+// Progress while a large mesh is built or read and the flows are set up on it: a bar saying what is
+// happening, over the panels — how much of a file has been read, then indeterminate while it is
+// parsed (in a worker) and the flows are set up (in theirs). An example is built on the main
+// thread, so the bar is first given a frame to be painted. Only work large enough to be noticed gets it (a small mesh loads at once,
 // without a flash).
 import './progress.css';
 
@@ -11,7 +11,7 @@ export const LARGE_VERTICES = 20_000;
 export const LARGE_BYTES = 1_000_000;
 
 /** Resolves once the browser has had a chance to paint (or after 100 ms in a hidden page). */
-const painted = () =>
+export const painted = () =>
   new Promise<void>((resolve) => {
     requestAnimationFrame(() => setTimeout(resolve, 0));
     setTimeout(resolve, 100);
@@ -20,6 +20,7 @@ const painted = () =>
 export class Progress {
   readonly el = document.createElement('div');
   private readonly text = document.createElement('span');
+  private readonly bar = document.createElement('progress');
   private running = 0;
 
   constructor() {
@@ -27,9 +28,8 @@ export class Progress {
     this.el.setAttribute('role', 'status');
     this.el.setAttribute('aria-live', 'polite');
     this.el.hidden = true;
-    const bar = document.createElement('progress'); // no value: indeterminate
-    bar.setAttribute('aria-label', 'loading');
-    this.el.append(bar, this.text);
+    this.bar.setAttribute('aria-label', 'loading'); // no value: indeterminate
+    this.el.append(this.bar, this.text);
   }
 
   /** Show `text` while `work` runs (after a paint); hidden again when the last such work ends. */
@@ -49,8 +49,11 @@ export class Progress {
     }
   }
 
-  /** Say what the work is doing now. */
-  say(text: string): void {
+  /** Say what the work is doing now: `fraction` (0 to 1) of it done, or undefined when that is
+   *  not known (the bar is then indeterminate). */
+  say(text: string, fraction?: number): void {
     this.text.textContent = text;
+    if (fraction === undefined) this.bar.removeAttribute('value');
+    else this.bar.value = Math.min(1, Math.max(0, fraction));
   }
 }

@@ -19,7 +19,18 @@ export interface LoadedMesh extends PanelMesh {
   texture?: SeamSplit;
   /** Shown in the info panel: the example's label or the file's name. */
   title: string;
-  info: MeshInfo;
+  /** The mesh report; undefined while an opened file's diagnostics still run (the mesh is drawn
+   *  and flows before they finish). */
+  info?: MeshInfo;
+}
+
+/** What the lab starts every panel on: the mesh, its texture or why it has none, and its report
+ *  (for an opened file, still to come). */
+export interface MeshInput extends PanelMesh {
+  title: string;
+  texture?: SeamSplit;
+  textureError?: string;
+  info: MeshInfo | Promise<MeshInfo>;
 }
 
 export interface SurfaceState {
