@@ -105,3 +105,21 @@ test('counts add up with an unreferenced vertex, which a highlight draws; an und
   await frameAfter(page, () => page.locator('#lab-surfaces input[type=file]').setInputFiles({ name: 'tri.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n') }));
   await expect(info.locator('[data-info="genus"]')).toHaveText('— (1 boundary loop)');
 });
+
+// The renderer makes the wireframe's edge list on first use (docs/building.md#build-obj-worker):
+// turning it on must draw the edges, off again the same picture as before, on each backend.
+for (const backend of ['webgpu', 'webgl2']) {
+  test(`${backend}: the wireframe draws the edges when turned on and nothing when off again`, async ({ page }) => {
+    await page.goto(`./?backend=${backend}#/surfaces?ops=cotan&mesh=noisy-torus`);
+    const canvas = await ready(page);
+    await page.waitForTimeout(300);
+    const plain = await canvas.screenshot();
+    await frameAfter(page, () => page.check('#surface-wire'));
+    await page.waitForTimeout(300);
+    const wired = await canvas.screenshot();
+    expect(pixelDiff(plain, wired), 'the edges are drawn').toBeGreaterThan(0.02);
+    await frameAfter(page, () => page.uncheck('#surface-wire'));
+    await page.waitForTimeout(300);
+    expect(pixelDiff(plain, await canvas.screenshot()), 'off again: as before').toBeLessThan(0.002);
+  });
+}
