@@ -7,7 +7,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { names } from './choices.mjs';
 import { runCli } from './stdio.mjs';
-import { CliError, loadKernels } from './wasm.mjs';
+import { CliError, compileEagerly, eagerCompile, loadKernels } from './wasm.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const pkg = JSON.parse(readFileSync(join(here, '..', 'package.json'), 'utf8'));
@@ -72,6 +72,7 @@ async function main(argv, out) {
     const code = await (await import('./auto-native.mjs')).autoNative(cmd, rest, mod);
     if (code !== undefined) return code;
   }
+  if (eagerCompile(rest)) compileEagerly();
   return mod.run(rest, { pkg, out });
 }
 

@@ -1,6 +1,7 @@
 // Loads the kernels wasm (the same --target web build the page uses) synchronously under Node,
 // and turns Rust panics into Errors carrying the panic message.
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { setFlagsFromString } from 'node:v8';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -14,13 +15,37 @@ export class CliError extends Error {
   }
 }
 
+/** Input files from this size on make the kernels compile optimised up front (`eagerCompile`). */
+export const EAGER_COMPILE_BYTES = 32 * 2 ** 20;
+
+/**
+ * Whether `args` name an input file of at least `EAGER_COMPILE_BYTES`. V8 first runs wasm in its
+ * baseline compiler and optimises a function only after it has run a while — but a call already
+ * running stays baseline code, and a big file's few long calls (parse, topology, diagnostics) run
+ * start to end in it. Compiling the whole module optimised up front costs ≈ 0.5 s here, so it pays
+ * only for big inputs: `decflow info` on the 76 MB torus 1.82 s → 1.39–1.64 s
+ * (docs/building.md#build-obj-speed). Pure: sizes only.
+ * @param {string[]} args
+ */
+export function eagerCompile(args) {
+  return args.some((a) => !a.startsWith('-') && (statSync(a, { throwIfNoEntry: false })?.size ?? 0) >= EAGER_COMPILE_BYTES);
+}
+
 /** @returns {Promise<typeof import('../web/pkg/kernels/decflow_wasm.js')>} */
+let eager = false;
+
+/** Compile the kernels optimised up front when they load (the command's input is big: `eagerCompile`). */
+export function compileEagerly() {
+  eager = true;
+}
+
 export async function loadKernels() {
   const wasm = join(PKG, 'decflow_wasm_bg.wasm');
   if (!existsSync(wasm)) {
     throw new CliError('the WASM build is missing: run `npm run build:wasm` (or `npm start`) first', 2);
   }
   const k = await import(join(PKG, 'decflow_wasm.js'));
+  if (eager) setFlagsFromString('--no-liftoff'); // before the module is compiled (`eagerCompile`)
   k.initSync({ module: readFileSync(wasm) });
   return k;
 }
