@@ -85,3 +85,16 @@ test('through the worker a malformed OBJ still names its line and the previous m
   await expect(page.locator('#mesh-info [data-info="counts"]')).toHaveText(before!);
   await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh-info', 'ready');
 });
+
+test('the last choice wins: an example picked while a big file is read or parsed stays', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('./#/surfaces?ops=cotan');
+  await expect(page.locator('#surface-viewport')).toHaveAttribute('data-ready', 'true');
+  await page.locator('#lab-surfaces input[type=file]').setInputFiles({ name: 'grid.obj', mimeType: 'text/plain', buffer: Buffer.from(gridObj(400)) });
+  await page.selectOption('#surface-example', 'noisy-torus'); // while the file is read or parsed
+  await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh', /torus/);
+  await expect(page.locator('#lab-surfaces .load-progress')).toBeHidden({ timeout: 60_000 });
+  await page.waitForTimeout(1500); // the file's worker has long finished: its mesh must not come in now
+  await expect(page.locator('#lab-surfaces')).toHaveAttribute('data-mesh', /torus/);
+  await expect(page.locator('#mesh-info [data-info="genus"]')).toHaveText('1');
+});

@@ -57,6 +57,9 @@ class SurfacesLabView {
   private readonly panelsHost = document.createElement('div');
   private readonly aside = document.createElement('details');
   private readonly progress = new Progress();
+  /** Counts the meshes asked for (files, examples): a file whose parse ends after a later choice
+   *  is dropped, so the last choice wins. */
+  private asked = 0;
   readonly gpu: Promise<GpuReport>;
 
   constructor(private readonly root: HTMLElement, private readonly kernels: Kernels, private readonly opts: SurfacesLabOptions) {
@@ -295,10 +298,11 @@ class SurfacesLabView {
     });
   }
 
-  /** Read `file` (opened or dropped) with its progress on the bar, then load it (`loadObj`). */
+  /** Read `file` (opened or dropped) with its progress on the bar, then parse and load it (`readObj`). */
   private openFile(file: File): void {
     const mb = (file.size / 1e6).toFixed(1);
     const text = `Reading ${file.name} (${mb} MB)`;
+    const turn = ++this.asked;
     void this.loading(file.size >= LARGE_BYTES, `${text}…`, async () => {
       let bytes: Uint8Array;
       try {
@@ -307,24 +311,29 @@ class SurfacesLabView {
         this.note(`${file.name}: ${errorText(e)}`, true);
         return;
       }
-      await this.readObj(file.name, bytes);
+      await this.readObj(file.name, bytes, turn);
     });
   }
 
   /** Load an OBJ file's bytes (a copy: the caller keeps its own), with the progress bar when large. */
   private loadObj(name: string, bytes: Uint8Array): void {
     const mb = (bytes.length / 1e6).toFixed(1);
-    void this.loading(bytes.length >= LARGE_BYTES, `Reading ${name} (${mb} MB)…`, () => this.readObj(name, bytes.slice()));
+    const turn = ++this.asked;
+    void this.loading(bytes.length >= LARGE_BYTES, `Reading ${name} (${mb} MB)…`, () => this.readObj(name, bytes.slice(), turn));
   }
 
   /** Parse `bytes` off the main thread (transferred) and start every panel on the mesh; a bad file
-   *  keeps the previous mesh and says why (the kernels' message names the line). */
-  private async readObj(name: string, bytes: Uint8Array): Promise<void> {
+   *  keeps the previous mesh and says why (the kernels' message names the line). `turn`: the count
+   *  of `asked` when the file was chosen; once something else has been chosen, the file is dropped. */
+  private async readObj(name: string, bytes: Uint8Array, turn: number): Promise<void> {
+    if (turn !== this.asked) return;
     this.progress.say(`Parsing ${name}…`);
     let read: ReadObj;
     try {
       read = await readObjOffThread(bytes);
+      if (turn !== this.asked) return; // something else was chosen while this file was parsed
     } catch (e) {
+      if (turn !== this.asked) return;
       // Bad input loses nothing: the previous mesh stays.
       this.note(`${name}: ${errorText(e)}`, true);
       return;
@@ -342,6 +351,7 @@ class SurfacesLabView {
       const ex = exampleDefaults(id);
       const r = res ?? ex.res;
       const patch = { mesh: id, res: r, params: defaults ? { ...this.settings().params, ...ex.params } : this.settings().params };
+      this.asked++;
       this.note('');
       void this.loading(exampleVertices(id, r) >= LARGE_VERTICES, `Building the ${EXAMPLES[id]?.label ?? id} and setting up the flows…`, () => {
         const { mesh, chart } = loadExample(this.kernels, id, r);
