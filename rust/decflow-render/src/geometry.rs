@@ -4,7 +4,6 @@
 /// Per-vertex normals: the area-weighted sum of face normals (a cross product's length is twice
 /// the face area, so summing raw cross products weights by area), normalised; +z where the sum
 /// vanishes or is not finite. Triangles with an out-of-range index are skipped.
-
 pub fn vertex_normals(positions: &[f32], indices: &[u32]) -> Vec<f32> {
     let n = positions.len() / 3;
     let mut out = vec![0.0f32; n * 3];
@@ -39,38 +38,15 @@ pub fn vertex_normals(positions: &[f32], indices: &[u32]) -> Vec<f32> {
 }
 
 /// Unique undirected edges of a triangle list, as a line-list index buffer (sorted pairs).
-///
-/// Each halfedge is bucketed under its smaller vertex (a counting sort), then each bucket — a
-/// vertex's few larger neighbours — is sorted and deduplicated: linear in the triangles, where
-/// sorting all 3F pairs took 290 ms of the main thread for a 2M-triangle mesh in the browser
-/// (docs/building.md#build-obj-worker).
 pub fn edge_list(indices: &[u32]) -> Vec<u32> {
-    let halfedges = || indices.chunks_exact(3).flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]).map(|(a, b)| (a.min(b), a.max(b)));
-    let n = indices.iter().max().map_or(0, |&m| m as usize + 1);
-    let mut start = vec![0usize; n + 1];
-    for (lo, _) in halfedges() {
-        start[lo as usize + 1] += 1;
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut next = start.clone();
-    let mut larger = vec![0u32; start[n]];
-    for (lo, hi) in halfedges() {
-        larger[next[lo as usize]] = hi;
-        next[lo as usize] += 1;
-    }
-    let mut out = Vec::with_capacity(larger.len());
-    for a in 0..n {
-        let bucket = &mut larger[start[a]..start[a + 1]];
-        bucket.sort_unstable();
-        for (i, &b) in bucket.iter().enumerate() {
-            if i == 0 || bucket[i - 1] != b {
-                out.extend_from_slice(&[a as u32, b]);
-            }
-        }
-    }
-    out
+    let mut e: Vec<(u32, u32)> = indices
+        .chunks_exact(3)
+        .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+        .map(|(a, b)| (a.min(b), a.max(b)))
+        .collect();
+    e.sort_unstable();
+    e.dedup();
+    e.into_iter().flat_map(|(a, b)| [a, b]).collect()
 }
 
 /// Render vertices that are copies of one mesh vertex: a texture seam splits a vertex into copies
@@ -156,24 +132,6 @@ mod tests {
     fn edges_of_two_triangles_sharing_one() {
         assert_eq!(edge_list(&[0, 1, 2, 2, 1, 3]), [0, 1, 0, 2, 1, 2, 1, 3, 2, 3]);
         assert_eq!(edge_list(&[]), Vec::<u32>::new());
-    }
-
-    #[test]
-    fn bucketed_edges_equal_all_pairs_sorted_and_deduplicated() {
-        // scrambled triangles over 50 vertices, repeated and degenerate ones included
-        let mut x = 12345u32;
-        let mut tri = Vec::new();
-        for _ in 0..3000 {
-            x = x.wrapping_mul(1_103_515_245).wrapping_add(12_345);
-            tri.push((x >> 16) % 50);
-        }
-        tri.extend_from_slice(&[7, 7, 9, 3, 4, 3]);
-        let mut pairs: Vec<(u32, u32)> =
-            tri.chunks_exact(3).flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]).map(|(a, b)| (a.min(b), a.max(b))).collect();
-        pairs.sort_unstable();
-        pairs.dedup();
-        let want: Vec<u32> = pairs.into_iter().flat_map(|(a, b)| [a, b]).collect();
-        assert_eq!(edge_list(&tri), want);
     }
 
     #[test]
