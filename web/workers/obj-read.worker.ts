@@ -2,11 +2,10 @@
 // page (docs/building.md#build-obj-worker). The mesh goes back first, as transferred typed arrays, so
 // the lab draws it at once; the mesh report (topology, genus, problems) follows. One file per worker:
 // the lab starts one per file and it closes itself when done, giving its memory back.
-import init, { Mesh, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
-import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
-import { initWasm, initWasmModule } from '../wasm/load';
+import { Mesh, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
 import type { MeshInfo } from '../wasm/mesh-info';
 import { splitCorners, type SeamSplit } from '../widgets/seams';
+import { startKernels } from './kernels-in-worker';
 import type { FromObjReader, ReadObjRequest } from './obj-read-protocol';
 
 const post = (m: FromObjReader, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(m, transfer);
@@ -31,7 +30,7 @@ self.onmessage = async (ev: MessageEvent<ReadObjRequest>) => {
   const { bytes, module } = ev.data;
   let mesh: Mesh | undefined;
   try {
-    await (module ? initWasmModule(init, module, 'the kernels wasm') : initWasm(init, wasmUrl, 'the kernels wasm'));
+    await startKernels(module);
     mesh = Mesh.fromObjBytes(new Uint8Array(bytes));
     const [positions, faces] = [mesh.positions, mesh.faces];
     const t = texture(mesh, faces); // before `faces` is transferred

@@ -5,20 +5,14 @@
 // and goes on at the smaller step.
 // The kernels come as the page's compiled WebAssembly.Module in the first 'init' message.
 // Cancelling = the page terminates this worker and starts a fresh one from the last state it received.
-import init, * as wasm from '../pkg/kernels/decflow_wasm.js';
+import * as wasm from '../pkg/kernels/decflow_wasm.js';
 import { Mesh, SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
-import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 import type { ErrorCodeName } from '../generated/choices';
-import { initWasm, initWasmModule } from '../wasm/load';
+import { startKernels } from './kernels-in-worker';
 import { race } from './race-loop';
 import { raceReport, raceSummary, type RaceFlowClass, type RaceFlowLike } from './race-stepper';
 import type { ColorField, FlowReport, FromWorker, RaceSummary, ToWorker } from './surface-flow-protocol';
 
-/** The kernels, instantiated from the page's compiled module when the first message brings one
- *  (web/wasm/kernels.ts#kernelsModule), else fetched and compiled here. */
-let ready: Promise<void> | undefined;
-const start = (module?: WebAssembly.Module) =>
-  (ready ??= module ? initWasmModule(init, module, 'the kernels wasm') : initWasm(init, wasmUrl, 'the kernels wasm'));
 let flow: SurfaceFlow | undefined;
 let h2 = 1;
 /** The race entry of the last init (the flow's name in a race summary). */
@@ -66,7 +60,7 @@ function stepOnce(m: { step: number; adaptive: boolean }): FlowReport {
 self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   const m = ev.data;
   try {
-    await start(m.type === 'init' ? m.module : undefined);
+    await startKernels(m.type === 'init' ? m.module : undefined);
     if (m.type === 'init') {
       flow?.free();
       kept = Infinity;
