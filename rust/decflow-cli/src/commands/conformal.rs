@@ -3,7 +3,7 @@
 //! conformal`: the same options object for the kernels' `surface_stepper`, the adaptive step on by
 //! default (the kernels' `surface_flow` choice says so).
 
-use super::surface_run::{positive, run_steps, step_count};
+use super::surface_run::{outcome, positive, run_steps, step_count};
 use crate::choice::{pick, Names};
 use crate::io::{input, load_mesh, write_obj, CliError};
 use crate::js::{number, to_json, to_precision};
@@ -127,10 +127,7 @@ pub fn run(a: Args) -> Result<String, CliError> {
     } else {
         summary(constraints.name(), tau, &s0, &run.reports)
     };
-    match run.failure {
-        None => Ok(text),
-        Some(f) => Err(CliError { partial: text, ..CliError::new(f) }),
-    }
+    outcome(text, run.failure)
 }
 
 /// The text summary (as `decflow conformal` without --json).

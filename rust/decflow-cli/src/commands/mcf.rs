@@ -2,7 +2,7 @@
 //! curvature flow ([Desbrun99]; docs/mcf.md#mcf-system), as `decflow mcf`: the same options object
 //! for the kernels' `surface_stepper`, the same reports.
 
-use super::surface_run::{positive, run_steps, step_count};
+use super::surface_run::{outcome, positive, run_steps, step_count};
 use crate::choice::{pick, Names};
 use crate::io::{input, load_mesh, write_obj, CliError};
 use crate::js::{number, to_json, to_precision};
@@ -89,10 +89,7 @@ pub fn run(a: Args) -> Result<String, CliError> {
     } else {
         summary(laplacian.name(), t, &s0, &run.reports)
     };
-    match run.failure {
-        None => Ok(text),
-        Some(f) => Err(CliError { partial: text, ..CliError::new(f) }),
-    }
+    outcome(text, run.failure)
 }
 
 /// The text summary (as `decflow mcf` without --json).

@@ -58,6 +58,15 @@ pub fn run_steps(flow: &mut dyn SurfaceStepper, first: Value, step: f64, steps: 
     Run { reports, failure: None }
 }
 
+/// The command's output: `text` when every step ran, else the failure with `text` kept as the
+/// partial output (printed before the error, as the JS CLI does).
+pub fn outcome(text: String, failure: Option<String>) -> Result<String, crate::io::CliError> {
+    match failure {
+        None => Ok(text),
+        Some(f) => Err(crate::io::CliError { partial: text, ..crate::io::CliError::new(f) }),
+    }
+}
+
 /// A positive finite number from the option's text (`Number(text)` in the JS CLI), or `None`.
 pub fn positive(raw: Option<&str>) -> Option<f64> {
     raw.and_then(|s| s.trim().parse::<f64>().ok()).filter(|v| *v > 0.0 && v.is_finite())
