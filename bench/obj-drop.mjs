@@ -14,7 +14,8 @@ import { CHROMIUM } from '../scripts/lib.mjs';
 import { startStaticServer } from '../scripts/serve-static.mjs';
 
 const [file, ...rest] = process.argv.slice(2);
-const reps = Math.max(1, Number(rest[rest.indexOf('--reps') + 1] ?? 3) || 3);
+const repsAt = rest.indexOf('--reps');
+const reps = repsAt >= 0 ? Math.max(1, Number(rest[repsAt + 1]) || 3) : 3;
 const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 
 /** Installs the recorders before the file is chosen: the file's vertex count and name. */
