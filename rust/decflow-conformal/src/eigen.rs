@@ -69,8 +69,13 @@ pub struct EigenOptions {
     /// Iteration (= solve) cap of the direct methods. Default 40.
     pub max_iterations: usize,
     /// Iteration cap of [`EigenMethod::Preconditioned`] before it falls back to the direct
-    /// method. Default 80 (25 at τ = 0.5 on the bumpy blobs, 2.6k–41k V).
+    /// method. Default 150 (25 at τ = 0.5 on the bumpy blobs, 2.6k–41k V; on nefertiti a fallback
+    /// costs about 60 iterations, its first factorisation of K far more).
     pub preconditioned_max_iterations: usize,
+    /// With [`EigenMethod::Preconditioned`], LOBPCG pauses at this residual (unit-sphere units) to
+    /// screen the step for inverted faces ([`crate::screening`]); 0 turns the screening off.
+    /// Default 1e-2.
+    pub screen_residual: f64,
     /// Stop once the residual (unit-sphere units) is ≤ this. Default 1e-10 (docs/checks.md#checks-conformal
     /// Flow 4 item 4; the rounding floor is ~2e-13 at 3k V and ~3e-12 at 41k V).
     pub tolerance: f64,
@@ -83,7 +88,8 @@ impl Default for EigenOptions {
             shift_epsilon: 1e-10,
             min_iterations: 3,
             max_iterations: 40,
-            preconditioned_max_iterations: 80,
+            preconditioned_max_iterations: 150,
+            screen_residual: 1e-2,
             tolerance: 1e-10,
         }
     }

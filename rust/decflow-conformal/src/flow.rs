@@ -60,9 +60,14 @@ pub struct ConformalFlow {
     pub(crate) prec: CholeskySolver,
     /// Steps whose LOBPCG did not converge and fell back to the factorisation of K.
     pub(crate) fallbacks: usize,
+    /// Steps refused on LOBPCG's coarse iterate ([`crate::screening`]).
+    pub(crate) screened_refusals: usize,
     /// The 2g handle cycles (genus ≥ 1) and the period system E₀ + σM ([`crate::periods`]).
     cycles: Vec<Cycle>,
     period: Option<PeriodSystem>,
+    /// The period-constraint functions at the current positions, kept for the retries of a
+    /// refused step (they do not depend on τ); cleared when the positions or options change.
+    pub(crate) period_basis: Option<Vec<Vec<f64>>>,
     pub(crate) poisson: PoissonSolver,
     pub(crate) flags: VertexFlags,
     pub(crate) a0: f64,
@@ -142,7 +147,9 @@ impl ConformalFlow {
             s,
             prec: CholeskySolver::new(),
             fallbacks: 0,
+            screened_refusals: 0,
             period,
+            period_basis: None,
             cycles,
             poisson,
             flags,
@@ -211,12 +218,19 @@ impl ConformalFlow {
     pub fn set_options(&mut self, options: ConformalOptions) -> Result<(), ConformalError> {
         options.validate().map_err(ConformalError::InvalidOption)?;
         self.options = options;
+        self.period_basis = None;
         Ok(())
     }
     /// Steps whose preconditioned eigensolver did not converge and fell back to factoring
     /// K = E + σM_V ([`crate::EigenMethod::Preconditioned`]).
     pub fn fallbacks(&self) -> usize {
         self.fallbacks
+    }
+
+    /// Steps refused on LOBPCG's coarse iterate, before the eigensolve converged
+    /// ([`crate::screening`], docs/conformal.md#conformal-screening).
+    pub fn screened_refusals(&self) -> usize {
+        self.screened_refusals
     }
 
     /// Statistics of the factored preconditioner S + σ_T M ([`crate::lobpcg`]).
@@ -236,6 +250,7 @@ impl ConformalFlow {
     /// Back to the input positions (keeps the symbolic analyses).
     pub fn reset(&mut self) {
         self.positions = self.input.clone();
+        self.period_basis = None;
         let (h, area, normals, w) = evaluate(&self.mesh, &self.positions);
         (self.h, self.area, self.normals, self.willmore) = (h, area, normals, w);
         self.fnormals = face_cross(&self.mesh, &self.positions);
@@ -251,8 +266,19 @@ impl ConformalFlow {
     }
 
     /// The 6g period-constraint functions at the current positions (genus ≥ 1; empty for
-    /// genus 0), [`crate::periods`].
+    /// genus 0), [`crate::periods`]; computed once per state, so a refused step's retries with a
+    /// smaller τ do not solve for them again.
     fn period_basis(&mut self) -> Result<Vec<Vec<f64>>, SolveError> {
+        if let Some(b) = &self.period_basis {
+            return Ok(b.clone());
+        }
+        let b = self.solve_period_basis()?;
+        self.period_basis = Some(b.clone());
+        Ok(b)
+    }
+
+    /// [`Self::period_basis`] without the cache.
+    fn solve_period_basis(&mut self) -> Result<Vec<Vec<f64>>, SolveError> {
         let direct = self.options.eigen.method != crate::EigenMethod::Preconditioned;
         match self.period.as_mut() {
             Some(sys) if self.options.constraints.keeps_periods() => period_constraints(
@@ -273,6 +299,12 @@ impl ConformalFlow {
     /// number of factorisations of E₀ so far ([`crate::periods`]).
     pub fn period_solver_stats(&self) -> (usize, usize) {
         self.period.as_ref().map_or((0, 0), |s| (s.last_iterations, s.factorizations))
+    }
+
+    /// Period solves so far: one per state the flow stepped from (a refused step's retries reuse
+    /// the functions, [`Self::period_basis`]); 0 on genus 0.
+    pub fn period_solves(&self) -> usize {
+        self.period.as_ref().map_or(0, |s| s.solves)
     }
 
     /// Number of handle cycles (2g) whose periods the flow constrains.

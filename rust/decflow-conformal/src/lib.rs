@@ -43,6 +43,7 @@ pub mod eigen;
 mod error;
 mod flow;
 pub mod lobpcg;
+pub mod screening;
 pub mod normalize;
 mod options;
 pub mod pattern;

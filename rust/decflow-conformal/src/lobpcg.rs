@@ -119,22 +119,79 @@ pub fn lobpcg(
     max_iterations: usize,
     residual_scale: f64,
 ) -> Result<EigenResult, SolveError> {
-    let mut run = LobpcgRun::new(k, mass);
-    loop {
-        run.measure(residual_scale)?;
-        if run.residual <= tolerance || run.it >= max_iterations || run.out_of_reach(tolerance, max_iterations) {
-            break;
-        }
-        run.precondition(prec)?;
-        run.it += 1;
-        let (basis, kbasis) = run.search_basis();
-        if basis.len() == 1 {
-            break; // nothing new to search: x is as good as this preconditioner gets
-        }
-        let y = smallest_ritz_vector(&basis, &kbasis);
-        run.step(&y, &basis, &kbasis)?;
+    let mut run = Lobpcg::new(k, mass);
+    run.iterate(prec, Stop { tolerance, max_iterations }, residual_scale)?;
+    Ok(run.result(sigma))
+}
+
+/// When [`Lobpcg::iterate`] stops ([`lobpcg`]'s rules): at a residual ≤ `tolerance`, after
+/// `max_iterations` iterations in all, or when the rate says `tolerance` is out of reach within them.
+#[derive(Clone, Copy, Debug)]
+pub struct Stop {
+    pub tolerance: f64,
+    pub max_iterations: usize,
+}
+
+/// A [`lobpcg`] run that can stop at a coarser tolerance and go on from there to a finer one
+/// (docs/conformal.md#conformal-screening), with the same iterates as one run to the finer
+/// tolerance as long as that one would not have given up earlier.
+pub struct Lobpcg<'a> {
+    run: LobpcgRun<'a>,
+    /// Whether `run` holds the measurement (Kx, θ, r, residual) of its current x.
+    measured: bool,
+    /// The search space stopped growing: no further iterate can be better.
+    stalled: bool,
+}
+
+impl<'a> Lobpcg<'a> {
+    /// x₀ = λ_i = (1, 0, 0, 0), M-normalised (module docs).
+    pub fn new(k: &'a QuaternionMatrix, mass: &'a [f64]) -> Self {
+        Lobpcg { run: LobpcgRun::new(k, mass), measured: false, stalled: false }
     }
-    Ok(EigenResult { lambda: run.x, eigenvalue: run.theta - sigma, residual: run.residual, iterations: run.it })
+
+    /// Iterates until `stop` (see [`Stop`]). Errors: as [`lobpcg`].
+    pub fn iterate(&mut self, prec: &mut CholeskySolver, stop: Stop, residual_scale: f64) -> Result<(), SolveError> {
+        let run = &mut self.run;
+        while !self.stalled {
+            if !self.measured {
+                run.measure(residual_scale)?;
+                self.measured = true;
+            }
+            if run.residual <= stop.tolerance
+                || run.it >= stop.max_iterations
+                || run.out_of_reach(stop.tolerance, stop.max_iterations)
+            {
+                return Ok(());
+            }
+            run.precondition(prec)?;
+            run.it += 1;
+            let (basis, kbasis) = run.search_basis();
+            if basis.len() == 1 {
+                self.stalled = true; // nothing new to search: x is as good as this preconditioner gets
+                break;
+            }
+            let y = smallest_ritz_vector(&basis, &kbasis);
+            run.step(&y, &basis, &kbasis)?;
+            self.measured = false;
+        }
+        Ok(())
+    }
+
+    /// The current iterate x (M-normalised, 4|V| reals).
+    pub fn lambda(&self) -> &[f64] {
+        &self.run.x
+    }
+
+    /// The residual of the current iterate (unit-sphere units).
+    pub fn residual(&self) -> f64 {
+        self.run.residual
+    }
+
+    /// The current iterate as a result (γ = θ − `sigma`).
+    pub fn result(self, sigma: f64) -> EigenResult {
+        let r = self.run;
+        EigenResult { lambda: r.x, eigenvalue: r.theta - sigma, residual: r.residual, iterations: r.it }
+    }
 }
 
 /// The error of an iterate that stopped being finite.

@@ -74,6 +74,9 @@ impl ConformalOptions {
         if !(e.tolerance >= 0.0) {
             return Err("eigen.tolerance must be ≥ 0");
         }
+        if !(e.screen_residual >= 0.0 && e.screen_residual.is_finite()) {
+            return Err("eigen.screen_residual must be finite and ≥ 0");
+        }
         if !(self.max_eigen_residual > 0.0) {
             return Err("max_eigen_residual must be > 0");
         }

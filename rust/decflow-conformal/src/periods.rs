@@ -180,6 +180,8 @@ pub struct PeriodSystem {
     pub last_iterations: usize,
     /// Factorisations of E₀ so far.
     pub factorizations: usize,
+    /// Period solves so far (one per call of [`period_constraints`] on a surface with handles).
+    pub solves: usize,
 }
 
 impl PeriodSystem {
@@ -192,6 +194,7 @@ impl PeriodSystem {
             direct: CholeskySolver::new(),
             last_iterations: 0,
             factorizations: 0,
+            solves: 0,
         })
     }
 }
@@ -219,6 +222,7 @@ pub fn period_constraints(
     let mut rhs = period_rhs(mesh.edges(), p, cycles, n);
     debug_assert!(right_multiples_hold(&rhs, n, cycles.len()));
     solve_periods(sys, pattern, area, n, cycles.len(), &mut rhs, direct)?;
+    sys.solves += 1;
     Ok(rhs.chunks_exact(4 * n).map(|y| constraint_function(mesh, p, area, y)).collect())
 }
 

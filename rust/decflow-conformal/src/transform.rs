@@ -8,7 +8,8 @@ use crate::edges::transformed_edges;
 use crate::eigen::{add_mass_shift, smallest_eigenpair, EigenMethod, EigenOptions, EigenResult};
 use crate::error::{ConformalError, StepFailure};
 use crate::flow::{evaluate, face_cross, ConformalFlow};
-use crate::lobpcg::{lobpcg, scalar_part, QuaternionMatrix};
+use crate::lobpcg::{scalar_part, Lobpcg, QuaternionMatrix, Stop};
+use crate::screening::screen_refuses;
 use crate::normalize::{best_rotation, weighted_centroid};
 use crate::quaternion::Quaternion;
 use crate::report::{ConformalStepReport, Phase};
@@ -49,7 +50,24 @@ impl ConformalFlow {
             let limit = self.options.max_eigen_residual;
             return Err(fail(tau, StepFailure::EigenResidual { residual: eig.result.residual, limit }));
         }
-        transformed_edges(&self.mesh, &self.positions, &eig.result.lambda, &mut self.et);
+        let (newp, rotation, misfit) = self.positions_from(&eig.result.lambda, tau, mark)?;
+        let report = self.check_and_commit(newp, rotation, tau, &eig, misfit)?;
+        mark(Phase::Check);
+        Ok(report)
+    }
+
+    /// The new positions for `lambda`: transformed edges, the cotan Poisson solve, then the
+    /// normalisation (steps 5–7 of [`crate::ConformalFlow`]'s module docs). Returns them, the
+    /// alignment rotation and the Poisson misfit.
+    ///
+    /// Errors: a failed Poisson solve, non-finite positions.
+    fn positions_from(
+        &mut self,
+        lambda: &[f64],
+        tau: Option<f64>,
+        mark: &mut dyn FnMut(Phase),
+    ) -> Result<(Vec<[f64; 3]>, Matrix3<f64>, f64), ConformalError> {
+        transformed_edges(&self.mesh, &self.positions, lambda, &mut self.et);
         mark(Phase::Edges);
         let (newp, misfit) = self.poisson_positions(tau)?;
         mark(Phase::Poisson);
@@ -59,9 +77,27 @@ impl ConformalFlow {
         }
         let (newp, rotation) = self.normalized(newp);
         mark(Phase::Normalize);
-        let report = self.check_and_commit(newp, rotation, tau, &eig, misfit)?;
-        mark(Phase::Check);
-        Ok(report)
+        Ok((newp, rotation, misfit))
+    }
+
+    /// The screening of a coarse eigenvector (docs/conformal.md#conformal-screening): the
+    /// positions `lambda` would give and their inverted faces; refuses the step when
+    /// [`screen_refuses`] says so, else lets the full solve decide (also when the positions
+    /// cannot be made).
+    ///
+    /// Errors: [`StepFailure::InvertedFaces`] with the count found at the coarse accuracy.
+    fn screen(&mut self, lambda: &[f64], tau: Option<f64>) -> Result<(), ConformalError> {
+        let Ok((newp, rotation, _)) = self.positions_from(lambda, tau, &mut |_| {}) else {
+            return Ok(());
+        };
+        let fn_new = face_cross(&self.mesh, &newp);
+        let (_, flipped, first) = self.face_guards(&fn_new, lambda, rotation);
+        self.newp = newp;
+        if screen_refuses(flipped, self.mesh.n_faces()) {
+            self.screened_refusals += 1;
+            return Err(fail(tau, StepFailure::InvertedFaces { count: flipped, first }));
+        }
+        Ok(())
     }
 
     /// E(ρ) into `k`, identity blocks for unreferenced vertices.
@@ -107,9 +143,19 @@ impl ConformalFlow {
             let prec_reused = self.prec.stats().analyses == before;
             mark(Phase::Factor);
             let kq = QuaternionMatrix::from_blocks(&self.k, &self.pattern);
-            let max_it = opts.preconditioned_max_iterations;
-            let r = lobpcg(&kq, sigma, &self.area, &mut self.prec, opts.tolerance, max_it, res_scale)
-                .map_err(solver(tau, "eigen"))?;
+            let mass = self.area.clone();
+            let mut run = Lobpcg::new(&kq, &mass);
+            let stop = Stop { tolerance: opts.tolerance, max_iterations: opts.preconditioned_max_iterations };
+            if self.screens(tau) {
+                // docs/conformal.md#conformal-screening: stop at the coarse residual, test the step
+                run.iterate(&mut self.prec, Stop { tolerance: opts.screen_residual, ..stop }, res_scale)
+                    .map_err(solver(tau, "eigen"))?;
+                if run.residual() <= opts.screen_residual {
+                    self.screen(run.lambda(), tau)?;
+                }
+            }
+            run.iterate(&mut self.prec, stop, res_scale).map_err(solver(tau, "eigen"))?;
+            let r = run.result(sigma);
             if r.residual <= opts.tolerance {
                 let epsilon = opts.shift_epsilon;
                 return Ok(Eigen { result: r, method: EigenMethod::Preconditioned, symbolic_reused: prec_reused, epsilon });
@@ -117,6 +163,14 @@ impl ConformalFlow {
             self.fallbacks += 1;
         }
         self.direct_eigenpair(tau, sigma, res_scale, mark)
+    }
+
+    /// Whether this step screens LOBPCG's coarse iterate (docs/conformal.md#conformal-screening):
+    /// a step of the flow (not an explicit ρ), inversions checked, a screening residual above
+    /// the tolerance.
+    fn screens(&self, tau: Option<f64>) -> bool {
+        let e = &self.options.eigen;
+        tau.is_some() && self.options.check_inversions && e.screen_residual > e.tolerance
     }
 
     /// Factor K (raising the shift ×1000 up to twice if a pivot fails), then inverse iteration.
@@ -266,6 +320,7 @@ impl ConformalFlow {
         let willmore_before = self.willmore;
         let volume = geometry::enclosed_volume_of(&self.mesh, &newp);
         self.newp = std::mem::replace(&mut self.positions, newp);
+        self.period_basis = None;
         (self.h, self.area, self.normals, self.willmore) = (h, area, normals, w);
         self.fnormals = fn_new;
         self.steps += 1;

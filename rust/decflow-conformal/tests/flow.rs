@@ -607,3 +607,41 @@ fn bumpy_torus_flows_to_a_smooth_torus_and_stays_conformal() {
     }
     assert!(worst > 5.0 || g.steps() < 6, "unconstrained: QC max {worst}, {} steps", g.steps());
 }
+
+/// The inverted-face count of a refused step (None for another outcome).
+fn inverted(r: &Result<ConformalStepReport, ConformalError>) -> Option<usize> {
+    match r {
+        Err(ConformalError::StepFailed { failure: StepFailure::InvertedFaces { count, .. }, .. }) => Some(*count),
+        _ => None,
+    }
+}
+
+#[test]
+fn screening_refuses_big_steps_early_with_the_same_verdicts_and_results() {
+    // docs/conformal.md#conformal-screening: τ = 8, 4, 2, 1 on the bumpy blob (the adaptive
+    // step's halvings): 8 and 4 flip triangles, 2 raises W, 1 is taken
+    let (m, p) = bumpy_blob(3);
+    let off = ConformalOptions { eigen: EigenOptions { screen_residual: 0.0, ..Default::default() }, ..Default::default() };
+    let mut a = flow(&m, &p);
+    let mut b = ConformalFlow::new(m.clone(), p.clone(), off).unwrap();
+    for tau in [8.0, 4.0, 2.0, 1.0] {
+        let (ra, rb) = (a.step(tau), b.step(tau));
+        assert_eq!(ra.is_ok(), rb.is_ok(), "τ = {tau}: {ra:?} / {rb:?}");
+        if let (Some(ca), Some(cb)) = (inverted(&ra), inverted(&rb)) {
+            assert!(ca.abs_diff(cb) * 10 <= cb, "τ = {tau}: {ca} inverted faces screened, {cb} exactly");
+        } else {
+            assert_eq!(ra.as_ref().err().map(|e| e.to_string()), rb.as_ref().err().map(|e| e.to_string()));
+        }
+        if let (Ok(ra), Ok(rb)) = (&ra, &rb) {
+            // stopped at the coarse residual and resumed: the iterates of one run
+            assert_eq!((ra.eigen_method, ra.eigen_iterations), (rb.eigen_method, rb.eigen_iterations));
+            assert_eq!(ra.willmore, rb.willmore);
+        }
+    }
+    assert_eq!(a.screened_refusals(), 2, "τ = 8 and 4 refused on the coarse eigenvector");
+    assert_eq!(b.screened_refusals(), 0);
+    assert_eq!(a.steps(), 1);
+    assert!((a.willmore() - b.willmore()).abs() <= 1e-8 * b.willmore(), "{} vs {}", a.willmore(), b.willmore());
+    let d = similarity_distance(a.positions(), b.positions());
+    assert!(d <= 1e-7, "positions differ by {d}");
+}

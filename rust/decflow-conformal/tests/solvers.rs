@@ -67,3 +67,20 @@ fn surfaces_with_handles_flow_the_same_on_the_iterative_and_the_direct_path() {
         assert_eq!(fast.period_solver_stats().1, 0, "{ex}: the default path factored E₀");
     }
 }
+
+/// A refused step's retry reuses the period functions of the same state (they do not depend on
+/// τ): one period solve for both tries, and the same step as a flow that never tried the big τ.
+#[test]
+fn a_retry_reuses_the_period_functions() {
+    let (m, p) = SurfaceExample::BumpyTorus.generate(Some(3));
+    let mut f = ConformalFlow::new(m.clone(), p.clone(), ConformalOptions::default()).unwrap();
+    assert!(f.step(8.0).is_err(), "τ = 8 is refused on the bumpy torus");
+    let a = f.step(0.5).unwrap();
+    assert_eq!(f.period_solves(), 1);
+    let mut g = ConformalFlow::new(m, p, ConformalOptions::default()).unwrap();
+    let b = g.step(0.5).unwrap();
+    assert_eq!(a.willmore, b.willmore);
+    assert_eq!(f.positions(), g.positions());
+    g.step(0.5).unwrap();
+    assert_eq!(g.period_solves(), 2, "a new state needs a new solve");
+}
