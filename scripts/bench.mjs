@@ -1,4 +1,4 @@
-// `npm run bench [-- --reps N --filter TEXT] [--references] [--io]`: every named case natively (cargo, release) and in
+// `npm run bench [-- --reps N --filter TEXT] [--references] [--io] [--conformal]`: every named case natively (cargo, release) and in
 // WASM under Node, repeated; prints a table of medians and the WASM/native ratio, plus machine info.
 // Then the bytes of the optimised static build (`npm run build`, scripts/bytes.mjs), per file and
 // per lab beside the targets; left out when --filter names something else, or with
@@ -12,6 +12,7 @@ import { bootstrap } from './bootstrap.mjs';
 import { buildWasm } from './build-wasm.mjs';
 import { buildSite } from './build.mjs';
 import { bytesReport } from './bytes.mjs';
+import { nativeBinary } from '../cli/native.mjs';
 import { ROOT, RUST, capture, log, must, run } from './lib.mjs';
 
 const references = process.argv.includes('--references');
@@ -19,8 +20,11 @@ const references = process.argv.includes('--references');
 // `decflow info`, with libigl's reader under --references), then the same file opened in the
 // browser (bench/obj-drop.mjs: choose → first frame / report / flow set up; not with --no-browser)
 const io = process.argv.includes('--io');
+// `--conformal`: only the conformal-steps rows (bench/conformal-steps.mjs: the first adaptive steps on
+// the shared closed meshes, WASM beside native, against issue 16's per-step targets)
+const conformal = process.argv.includes('--conformal');
 const noBytes = process.argv.includes('--no-bytes');
-const passthrough = process.argv.slice(2).filter((a) => a !== '--references' && a !== '--no-bytes' && a !== '--io' && a !== '--no-browser');
+const passthrough = process.argv.slice(2).filter((a) => !['--references', '--no-bytes', '--io', '--no-browser', '--conformal'].includes(a));
 const filterAt = passthrough.indexOf('--filter');
 const bytes = !noBytes && (filterAt < 0 || 'bytes'.includes(passthrough[filterAt + 1] ?? ''));
 const onlyBytes = bytes && filterAt >= 0 && passthrough[filterAt + 1] === 'bytes';
@@ -73,6 +77,11 @@ if (onlyBytes) {
   process.exit(0);
 }
 await buildWasm({ only: 'decflow-wasm' });
+if (conformal) {
+  log('decflow-native (cargo build --release -p decflow-cli)');
+  const bin = nativeBinary();
+  process.exit(await run(process.execPath, [join(ROOT, 'bench', 'conformal-steps.mjs'), '--native', bin, ...passthrough], { cwd: ROOT }));
+}
 if (io) {
   const py = references ? ['--references', process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv())] : [];
   const code = await run(process.execPath, [join(ROOT, 'bench', 'obj-io.mjs'), ...passthrough, ...py], { cwd: ROOT });
