@@ -6,6 +6,7 @@ it is installed. Prints one JSON line per case, like the native and WASM runners
 
 usage: python bench/references.py DIR [--reps N]
        python bench/references.py --obj-read FILE [--reps N]   (libigl's read_triangle_mesh on FILE)
+       python bench/references.py --torus NU NV [--ratio R]    (one CHOLMOD step on decflow's torus)
 """
 import json
 import sys
@@ -64,8 +65,53 @@ def obj_read(path, reps):
           flush=True)
 
 
+def torus(nu, nv, big_r=1.0, r=0.4):
+    """decflow's `surfaces::torus`: vertex (i, j) = i·nv + j at θ = 2πi/nu, φ = 2πj/nv; each quad
+    (i, j), (i+1, j), (i+1, j+1), (i, j+1) = a, b, c, d split into a b c and a c d."""
+    th = 2 * np.pi * np.arange(nu) / nu
+    ph = 2 * np.pi * np.arange(nv) / nv
+    rho = big_r + r * np.cos(ph)[None, :]
+    v = np.stack([rho * np.cos(th)[:, None], rho * np.sin(th)[:, None], np.broadcast_to(r * np.sin(ph)[None, :], (nu, nv))], axis=-1)
+    i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    vid = lambda a, b: (a % nu) * nv + (b % nv)
+    a, b, c, d = vid(i, j), vid(i + 1, j), vid(i + 1, j + 1), vid(i, j + 1)
+    f = np.stack([np.stack([a, b, c], -1), np.stack([a, c, d], -1)], axis=2).reshape(-1, 3)
+    return v.reshape(-1, 3).copy(), f.astype(np.int64)
+
+
+def torus_step(nu, nv, ratio):
+    """One first implicit MCF step (M + tL) x = M x0, t = ratio·h² (h² the mean squared edge length),
+    with CHOLMOD: igl assembly, analysis, factorisation, solve, each timed, and the peak memory."""
+    import resource
+    v, f = torus(nu, nv)
+    out = {"case": "CHOLMOD + igl first step torus", "vertices": int(v.shape[0]), "t_over_h2": ratio}
+    t0 = time.perf_counter()
+    L = -igl.cotmatrix(v, f)
+    M = igl.massmatrix(v, f, igl.MASSMATRIX_TYPE_BARYCENTRIC)
+    h2 = float(np.mean(igl.edge_lengths(v, f) ** 2))
+    A = (M + ratio * h2 * L).tocsc()
+    b = M @ v
+    t1 = time.perf_counter()
+    sym = analyze(A)
+    t2 = time.perf_counter()
+    factor = sym.cholesky(A)
+    t3 = time.perf_counter()
+    x = factor(b)
+    t4 = time.perf_counter()
+    out.update({"assemble_s": t1 - t0, "analyse_s": t2 - t1, "factor_s": t3 - t2, "solve_s": t4 - t3,
+                "step_s": t4 - t0, "factor_nnz": int(factor.L().nnz),
+                "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+                "checksum": float(np.sum(x[:16, 0]))})
+    print(json.dumps(out), flush=True)
+
+
 def main():
     reps = int(sys.argv[sys.argv.index("--reps") + 1]) if "--reps" in sys.argv else 5
+    if "--torus" in sys.argv:
+        k = sys.argv.index("--torus")
+        ratio = float(sys.argv[sys.argv.index("--ratio") + 1]) if "--ratio" in sys.argv else 100.0
+        torus_step(int(sys.argv[k + 1]), int(sys.argv[k + 2]), ratio)
+        return
     if "--obj-read" in sys.argv:
         obj_read(sys.argv[sys.argv.index("--obj-read") + 1], reps)
         return

@@ -138,9 +138,31 @@ for (const n of native.filter((x) => x.phases_ms && Object.keys(x.phases_ms).len
 for (const n of native.filter((x) => x.peak_rss_mb !== undefined)) {
   console.log(`\npeak resident memory of "${n.name}": ${n.peak_rss_mb} MB (native process, set-up included)`);
 }
+// `--references` with the native-only direct rows: CHOLMOD (scikit-sparse) + libigl on the same torus
+// and t (bench/references.py --torus NU NV, its first step: assembly, analysis, factor, solve), after
+// decflow's rows, one process at a time (each needs gigabytes).
+const bigDirect = native.filter((x) => x.peak_rss_mb !== undefined && /\(direct\)/.test(x.name));
+if (references && bigDirect.length) {
+  const py = process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv());
+  const s = (ms) => `${(ms / 1000).toFixed(1)} s`;
+  console.log('\nbeyond wasm32: decflow-native against CHOLMOD + igl on the same system (M + tL, t = 100 h², first step):');
+  console.log('| torus | decflow first step | decflow step, analysis reused | decflow peak | CHOLMOD first step (assemble / analyse / factor / solve) | CHOLMOD step, analysis reused | CHOLMOD peak | first-step ratio |');
+  console.log('|---|---|---|---|---|---|---|---|');
+  for (const n of bigDirect) {
+    const [, nu, nv] = /(\d+)×(\d+)/.exec(n.name);
+    const out = await collect(py, [join(ROOT, 'bench', 'references.py'), '--torus', nu, nv, '--ratio', '100'], { cwd: ROOT }).catch((e) => `{"error": "${e.message}"}`);
+    const r = parse(out)[0] ?? {};
+    if (r.error || r.step_s === undefined) {
+      console.log(`| ${nu}×${nv} | ${s(n.first_ms)} | ${s(n.median_ms)} | ${n.peak_rss_mb} MB | did not run: ${r.error ?? 'no output'} | | | |`);
+      continue;
+    }
+    const ms = (x) => x * 1000;
+    console.log(`| ${nu}×${nv} (${r.vertices} V) | ${s(n.first_ms)} | ${s(n.median_ms)} | ${n.peak_rss_mb} MB | ${s(ms(r.step_s))} (${r.assemble_s.toFixed(1)} / ${r.analyse_s.toFixed(1)} / ${r.factor_s.toFixed(1)} / ${r.solve_s.toFixed(1)}) | ${s(ms(r.assemble_s + r.factor_s + r.solve_s))} | ${r.peak_mb.toFixed(0)} MB | ${(n.first_ms / ms(r.step_s)).toFixed(2)} |`);
+  }
+}
 // `--references`: one MCF step of libigl + scipy (and CHOLMOD via scikit-sparse when installed) on
 // the same meshes, run now, in this process's machine, beside decflow's rows.
-if (references) {
+if (references && native.some((x) => REFERENCES[x.name] || x.name.startsWith('mcf'))) {
   const dir = join(ROOT, '.cache', 'bench-meshes');
   await collect(process.execPath, [join(ROOT, 'bench', 'export-meshes.mjs'), dir], { cwd: ROOT });
   const py = process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv());

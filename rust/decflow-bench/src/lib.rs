@@ -120,10 +120,20 @@ pub static CASES: &[Case] = &[
 
 /// The opt-in native-only cases ([`cases::native_big`]): run when `--filter` names them
 /// (`native-big`), never by default and never in WASM. Each reports its peak resident memory.
-pub static NATIVE_ONLY: &[Case] = &[Case {
-    name: "native-big mcf cotan step torus 8.4M V t=h² (auto: pcg)",
-    setup: || Box::new(cases::native_big::TorusStep::new(4096, 2048)),
-}];
+pub static NATIVE_ONLY: &[Case] = &[
+    Case {
+        name: "native-big mcf cotan step torus 4480×2240 (10.0M V) t=h² (auto: pcg)",
+        setup: || Box::new(cases::native_big::TorusStep::new(4480, 2240)),
+    },
+    Case {
+        name: "native-big mcf cotan step torus 2300×1150 (2.6M V) t=100h² (direct)",
+        setup: || Box::new(cases::native_big::TorusStep::direct(2300, 1150)),
+    },
+    Case {
+        name: "native-big mcf cotan step torus 3226×1613 (5.2M V) t=100h² (direct)",
+        setup: || Box::new(cases::native_big::TorusStep::direct(3226, 1613)),
+    },
+];
 
 /// One implicit MCF step (cotan, volume normalisation) on the noisy benchmark sphere of `level`,
 /// after an untimed first step, so later steps reuse the symbolic factorisation.

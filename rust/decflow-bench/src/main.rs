@@ -2,7 +2,8 @@
 //! Prints one JSON line per case (name, reps, median/min ms) for `npm run bench` to tabulate.
 //! The native-only cases ([`decflow_bench::NATIVE_ONLY`]) run only when `--filter` names them, once
 //! by default (`--reps` still applies), and add `peak_rss_mb`: the process's peak resident memory
-//! (VmHWM) after the case, set-up included. `--threads N` lets faer's Cholesky use N threads (built
+//! (VmHWM) after the case, set-up included, and `first_ms`: the untimed first run (a first step:
+//! the symbolic analysis included). `--threads N` lets faer's Cholesky use N threads (built
 //! with the `parallel` feature only; docs/solvers.md#solve-threads).
 
 use std::time::Instant;
@@ -24,7 +25,9 @@ fn main() {
     {
         let reps = if big { value("--reps").and_then(|s| s.parse().ok()).unwrap_or(1).max(1) } else { reps };
         let mut b = (case.setup)();
-        let warm = b.run(); // warm-up iteration, not timed
+        let first = Instant::now();
+        let warm = b.run(); // warm-up iteration, not timed (its time is reported for the native-only rows)
+        let first_ms = first.elapsed().as_secs_f64() * 1e3;
         let mut phases: std::collections::BTreeMap<&'static str, Vec<f64>> = Default::default();
         let mut times: Vec<f64> = (0..reps)
             .map(|_| {
@@ -50,6 +53,9 @@ fn main() {
             "name": case.name, "reps": reps, "median_ms": times[reps / 2], "min_ms": times[0], "checksum": warm,
             "phases_ms": phase_medians,
         });
+        if big {
+            line["first_ms"] = serde_json::json!(first_ms);
+        }
         if let (true, Some(mb)) = (big, peak_rss_mb()) {
             line["peak_rss_mb"] = serde_json::json!(mb);
         }

@@ -1,7 +1,9 @@
 //! The native-only rows (`npm run bench -- --filter native-big`): one implicit MCF step on a torus
 //! too large for the WASM build's 4 GB, natively, as `decflow --native mcf` runs it (cotan, volume
 //! normalisation, t = h², where `auto` picks PCG; docs/huge-meshes.md#huge-native). Opt-in and
-//! never in the WASM table: the set-up alone takes tens of seconds and gigabytes.
+//! never in the WASM table: the set-up alone takes tens of seconds and gigabytes. [`TorusStep::direct`]
+//! is the same step at t = 100 h² with the direct solver (the factor that does not fit in wasm32),
+//! which `npm run bench -- --filter native-big --references` compares with CHOLMOD on the same system.
 
 use crate::Bench;
 use decflow_kernels::dec::generate::surfaces;
@@ -26,6 +28,20 @@ impl TorusStep {
         };
         let flow = ImplicitMcf::new(mesh, p, options).expect("the torus is a valid mesh");
         let t = flow.time_unit();
+        TorusStep { flow, t }
+    }
+
+    /// [`Self::new`] with the direct solver (sparse Cholesky) at t = 100 h².
+    pub fn direct(nu: usize, nv: usize) -> Self {
+        let (mesh, p) = surfaces::torus(1.0, 0.4, nu, nv).expect("a valid torus");
+        let options = McfOptions {
+            laplacian: LaplacianKind::Cotan,
+            normalization: Normalization::Volume,
+            solver: SolverChoice::Direct,
+            ..Default::default()
+        };
+        let flow = ImplicitMcf::new(mesh, p, options).expect("the torus is a valid mesh");
+        let t = 100.0 * flow.time_unit();
         TorusStep { flow, t }
     }
 }
