@@ -6,6 +6,7 @@
 // runs the opt-in native-only rows (decflow-bench's NATIVE_ONLY: an MCF step on a torus past WASM's
 // 4 GB, with the process's peak resident memory; docs/huge-meshes.md#huge-native).
 import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { bootstrap } from './bootstrap.mjs';
@@ -37,6 +38,8 @@ function collect(cmd, args, opts) {
     child.on('exit', (code) => (code === 0 ? ok(out) : fail(new Error(`${cmd} exited with ${code}`))));
   });
 }
+/** The reference runs' environment: BLAS on one thread, as decflow's rows. */
+const ONE_THREAD = { ...process.env, OPENBLAS_NUM_THREADS: '1', OMP_NUM_THREADS: '1' };
 const parse = (out) => out.split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l));
 
 /**
@@ -59,6 +62,17 @@ async function referenceEnv() {
     if ((await run('apt-get', ['install', '-y', '-q', 'libsuitesparse-dev'], apt)) !== 0 ||
         (await run(join(env, 'bin', 'pip'), ['install', '-q', 'scikit-sparse==0.4.16'])) !== 0) {
       log('scikit-sparse did not install: the CHOLMOD rows are left out');
+    }
+  }
+  // CHOLMOD's supernodal factorisation is BLAS-bound: with Debian's reference BLAS (what
+  // libsuitesparse-dev pulls in) it factors ~3× slower than with OpenBLAS (131k-vertex torus,
+  // t = 100 h²: 1.57 s against 0.54 s), which is not how anyone runs it. OpenBLAS takes over
+  // libblas.so.3 through Debian's alternatives; the runs use one thread (OPENBLAS_NUM_THREADS=1).
+  if (!existsSync('/usr/lib/x86_64-linux-gnu/openblas-pthread/libblas.so.3')) {
+    log('installing OpenBLAS (libopenblas0-pthread) for CHOLMOD');
+    const apt = { env: { ...process.env, DEBIAN_FRONTEND: 'noninteractive' } };
+    if ((await run('apt-get', ['install', '-y', '-q', 'libopenblas0-pthread'], apt)) !== 0) {
+      log('OpenBLAS did not install: CHOLMOD runs on the reference BLAS (≈ 3× slower factorisations)');
     }
   }
   return py;
@@ -150,7 +164,7 @@ if (references && bigDirect.length) {
   console.log('|---|---|---|---|---|---|---|---|');
   for (const n of bigDirect) {
     const [, nu, nv] = /(\d+)×(\d+)/.exec(n.name);
-    const out = await collect(py, [join(ROOT, 'bench', 'references.py'), '--torus', nu, nv, '--ratio', '100'], { cwd: ROOT }).catch((e) => `{"error": "${e.message}"}`);
+    const out = await collect(py, [join(ROOT, 'bench', 'references.py'), '--torus', nu, nv, '--ratio', '100'], { cwd: ROOT, env: ONE_THREAD }).catch((e) => `{"error": "${e.message}"}`);
     const r = parse(out)[0] ?? {};
     if (r.error || r.step_s === undefined) {
       console.log(`| ${nu}×${nv} | ${s(n.first_ms)} | ${s(n.median_ms)} | ${n.peak_rss_mb} MB | did not run: ${r.error ?? 'no output'} | | | |`);
@@ -167,7 +181,7 @@ if (references && native.some((x) => REFERENCES[x.name] || x.name.startsWith('mc
   await collect(process.execPath, [join(ROOT, 'bench', 'export-meshes.mjs'), dir], { cwd: ROOT });
   const py = process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv());
   log(`reference runs (${py} bench/references.py)`);
-  const refs = parse(await collect(py, [join(ROOT, 'bench', 'references.py'), dir, '--reps', '5'], { cwd: ROOT }));
+  const refs = parse(await collect(py, [join(ROOT, 'bench', 'references.py'), dir, '--reps', '5'], { cwd: ROOT, env: ONE_THREAD }));
   const size = { '10k': '10k', '41k': '41k', '164k': '164k' };
   const ours = (mesh, ratio) => {
     const name = ratio === 1 ? `mcf cotan step ${size[mesh]} V t=h² (auto: pcg)` : `mcf cotan step ${size[mesh]} V t=100h² (direct, symbolic reused)`;

@@ -2,7 +2,7 @@
 //! Prints one JSON line per case (name, reps, median/min ms) for `npm run bench` to tabulate.
 //! The native-only cases ([`decflow_bench::NATIVE_ONLY`]) run only when `--filter` names them, once
 //! by default (`--reps` still applies), and add `peak_rss_mb`: the process's peak resident memory
-//! (VmHWM) after the case, set-up included, and `first_ms`: the untimed first run (a first step:
+//! (VmHWM, reset before each of them) after the case, set-up included, and `first_ms`: the untimed first run (a first step:
 //! the symbolic analysis included). `--threads N` lets faer's Cholesky use N threads (built
 //! with the `parallel` feature only; docs/solvers.md#solve-threads).
 
@@ -24,6 +24,9 @@ fn main() {
         .chain(native_only.map(|c| (c, true)))
     {
         let reps = if big { value("--reps").and_then(|s| s.parse().ok()).unwrap_or(1).max(1) } else { reps };
+        if big {
+            reset_peak_rss();
+        }
         let mut b = (case.setup)();
         let first = Instant::now();
         let warm = b.run(); // warm-up iteration, not timed (its time is reported for the native-only rows)
@@ -61,6 +64,12 @@ fn main() {
         }
         println!("{line}");
     }
+}
+
+/// Starts the peak resident memory (VmHWM) afresh, so that each native-only row reports its own
+/// (Linux: writing 5 to /proc/self/clear_refs; elsewhere nothing happens and the peak is the process's).
+fn reset_peak_rss() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
 }
 
 /// Peak resident memory of this process in MB (VmHWM of /proc/self/status), where Linux says it.
