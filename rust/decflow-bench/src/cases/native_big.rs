@@ -19,29 +19,21 @@ pub struct TorusStep {
 impl TorusStep {
     /// Untimed set-up: the torus, cotan MCF, volume normalisation, automatic solver, t = h².
     pub fn new(nu: usize, nv: usize) -> Self {
-        let (mesh, p) = surfaces::torus(1.0, 0.4, nu, nv).expect("a valid torus");
-        let options = McfOptions {
-            laplacian: LaplacianKind::Cotan,
-            normalization: Normalization::Volume,
-            solver: SolverChoice::Auto,
-            ..Default::default()
-        };
-        let flow = ImplicitMcf::new(mesh, p, options).expect("the torus is a valid mesh");
-        let t = flow.time_unit();
-        TorusStep { flow, t }
+        Self::with(nu, nv, SolverChoice::Auto, 1.0)
     }
 
     /// [`Self::new`] with the direct solver (sparse Cholesky) at t = 100 h².
     pub fn direct(nu: usize, nv: usize) -> Self {
+        Self::with(nu, nv, SolverChoice::Direct, 100.0)
+    }
+
+    /// The `nu` × `nv` torus stepped with `solver` at t = `units` h².
+    fn with(nu: usize, nv: usize, solver: SolverChoice, units: f64) -> Self {
         let (mesh, p) = surfaces::torus(1.0, 0.4, nu, nv).expect("a valid torus");
-        let options = McfOptions {
-            laplacian: LaplacianKind::Cotan,
-            normalization: Normalization::Volume,
-            solver: SolverChoice::Direct,
-            ..Default::default()
-        };
+        let options =
+            McfOptions { laplacian: LaplacianKind::Cotan, normalization: Normalization::Volume, solver, ..Default::default() };
         let flow = ImplicitMcf::new(mesh, p, options).expect("the torus is a valid mesh");
-        let t = 100.0 * flow.time_unit();
+        let t = units * flow.time_unit();
         TorusStep { flow, t }
     }
 }
