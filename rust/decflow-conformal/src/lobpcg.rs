@@ -273,7 +273,9 @@ impl<'a> LobpcgRun<'a> {
     /// `max_iterations` in all to reach `tolerance`: then the caller's direct fallback is cheaper.
     fn out_of_reach(&mut self, tolerance: f64, max_iterations: usize) -> bool {
         let (residual, it) = (self.residual, self.it);
-        self.history.push(residual);
+        if self.history.len() == it {
+            self.history.push(residual); // once per iteration, also when a resumed run asks again
+        }
         if it >= 2 * RATE_WINDOW && it % RATE_WINDOW == 0 {
             let rate = (residual / self.history[it - RATE_WINDOW]).powf(1.0 / RATE_WINDOW as f64);
             let needed = if rate < 1.0 { (tolerance / residual).ln() / rate.ln() } else { f64::INFINITY };
