@@ -268,16 +268,14 @@ impl ConformalFlow {
     /// The 6g period-constraint functions at the current positions (genus ≥ 1; empty for
     /// genus 0), [`crate::periods`]; computed once per state, so a refused step's retries with a
     /// smaller τ do not solve for them again.
-    fn period_basis(&mut self) -> Result<Vec<Vec<f64>>, SolveError> {
-        if let Some(b) = &self.period_basis {
-            return Ok(b.clone());
+    fn require_period_basis(&mut self) -> Result<(), SolveError> {
+        if self.period_basis.is_none() {
+            self.period_basis = Some(self.solve_period_basis()?);
         }
-        let b = self.solve_period_basis()?;
-        self.period_basis = Some(b.clone());
-        Ok(b)
+        Ok(())
     }
 
-    /// [`Self::period_basis`] without the cache.
+    /// The period functions, solved ([`Self::require_period_basis`] keeps them).
     fn solve_period_basis(&mut self) -> Result<Vec<Vec<f64>>, SolveError> {
         let direct = self.options.eigen.method != crate::EigenMethod::Preconditioned;
         match self.period.as_mut() {
@@ -302,7 +300,7 @@ impl ConformalFlow {
     }
 
     /// Period solves so far: one per state the flow stepped from (a refused step's retries reuse
-    /// the functions, [`Self::period_basis`]); 0 on genus 0.
+    /// the functions, [`Self::require_period_basis`]); 0 on genus 0.
     pub fn period_solves(&self) -> usize {
         self.period.as_ref().map_or(0, |s| s.solves)
     }
@@ -330,10 +328,9 @@ impl ConformalFlow {
         if !tau.is_finite() {
             return Err(ConformalError::InvalidStep(format!("τ = {tau} is not finite")));
         }
-        let extra = self
-            .period_basis()
-            .map_err(|error| ConformalError::StepFailed { tau: Some(tau), failure: StepFailure::Solver { phase: "curvature", error } })?;
-        let rho = willmore_rho_with(&self.h, &self.normals, &self.area, tau, self.options.constraints.projects_basis(), &extra);
+        self.require_period_basis().map_err(|error| ConformalError::StepFailed { tau: Some(tau), failure: StepFailure::Solver { phase: "curvature", error } })?;
+        let extra = self.period_basis.as_deref().unwrap_or_default();
+        let rho = willmore_rho_with(&self.h, &self.normals, &self.area, tau, self.options.constraints.projects_basis(), extra);
         mark(Phase::Curvature);
         self.transform(rho, Some(tau), mark)
     }
