@@ -31,7 +31,6 @@ export function eagerCompile(args) {
   return args.some((a) => !a.startsWith('-') && (statSync(a, { throwIfNoEntry: false })?.size ?? 0) >= EAGER_COMPILE_BYTES);
 }
 
-/** @returns {Promise<typeof import('../web/pkg/kernels/decflow_wasm.js')>} */
 let eager = false;
 
 /** Compile the kernels optimised up front when they load (the command's input is big: `eagerCompile`). */
@@ -39,6 +38,7 @@ export function compileEagerly() {
   eager = true;
 }
 
+/** @returns {Promise<typeof import('../web/pkg/kernels/decflow_wasm.js')>} */
 export async function loadKernels() {
   const wasm = join(PKG, 'decflow_wasm_bg.wasm');
   if (!existsSync(wasm)) {

@@ -176,7 +176,7 @@ if (references && bigDirect.length) {
 }
 // `--references`: one MCF step of libigl + scipy (and CHOLMOD via scikit-sparse when installed) on
 // the same meshes, run now, in this process's machine, beside decflow's rows.
-if (references && native.some((x) => REFERENCES[x.name] || x.name.startsWith('mcf'))) {
+if (references && native.some((x) => x.name.startsWith('mcf'))) {
   const dir = join(ROOT, '.cache', 'bench-meshes');
   await collect(process.execPath, [join(ROOT, 'bench', 'export-meshes.mjs'), dir], { cwd: ROOT });
   const py = process.env.DECFLOW_REF_PYTHON ?? (await referenceEnv());
