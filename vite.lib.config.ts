@@ -1,6 +1,6 @@
 // `npm run build:lib`: decflow as an ES module library in dist-lib/ — decflow.js (the elements and
 // the kernels API), chunks loaded on demand (the Surfaces lab, the renderer glue), the workers and
-// the two wasm files. Every file is located relative to the module (`new URL(…, import.meta.url)`),
+// the wasm files. Every file is located relative to the module (`new URL(…, import.meta.url)`),
 // so the folder works from any host path or when copied elsewhere. Types: scripts/build-lib.mjs.
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';

@@ -1,4 +1,4 @@
-// `npm run build:lib`: the library in dist-lib/ — decflow.js + chunks + workers + the two wasm files
+// `npm run build:lib`: the library in dist-lib/ — decflow.js + chunks + workers + the wasm files
 // (vite.lib.config.ts), the .d.ts types (tsc, tsconfig.lib.json) and a package.json. Prints sizes.
 import { readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative } from 'node:path';

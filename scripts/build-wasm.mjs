@@ -1,5 +1,6 @@
 // Builds the wasm modules: the kernels facade (loads in Workers and Node without the renderer), the
-// Curves lab's module (the curve flows alone, docs/building.md#build-curves) and the wgpu renderer,
+// Curves lab's module (the curve flows alone, docs/building.md#build-curves), the Surfaces lab's
+// (the kernels without the DEC lab, docs/building.md#build-surfaces) and the wgpu renderer,
 // twice: WebGPU only and WebGL2 only (docs/building.md#build-renderer). Route
 // (docs/building.md#build-route): cargo → wasm-bindgen --target web → (optionally) wasm-opt from the
 // npm binaryen package. `optimize` (npm run build) also switches to the size-oriented cargo profiles;
@@ -14,11 +15,13 @@ import { ROOT, RUST, cargoTargetDir, log, must } from './lib.mjs';
 // product, and -Oz costs it: docs/building.md#build-renderer) and leave out the bench cases, the
 // renderer goes for bytes.
 export const WASM_CRATES = [
-  // `with`: the Curves lab's module (docs/building.md#build-curves), built in the same cargo run so
-  // that its dependencies are the kernels' own (same profile and features): one more link, not a
-  // second build of faer and the kernels.
+  // `with`: the Curves lab's module (docs/building.md#build-curves) and the Surfaces lab's
+  // (docs/building.md#build-surfaces), built in the same cargo run so that their dependencies are
+  // the kernels' own (same profile and features): one more link each, not a second build of faer
+  // and the kernels.
   { crate: 'decflow-wasm', out: 'web/pkg/kernels', profile: 'wasm-kernels', opt: '-O3', shipArgs: ['--no-default-features'],
-    with: { crate: 'decflow-wasm-curves', name: 'decflow_curves', out: 'web/pkg/curves' } },
+    with: [{ crate: 'decflow-wasm-curves', name: 'decflow_curves', out: 'web/pkg/curves' },
+      { crate: 'decflow-wasm-surfaces', name: 'decflow_surfaces', out: 'web/pkg/surfaces' }] },
   { crate: 'decflow-render', name: 'decflow_render_webgpu', out: 'web/pkg/render-webgpu', features: 'webgpu', profile: 'wasm-size', opt: '-Oz' },
   { crate: 'decflow-render', name: 'decflow_render_webgl2', out: 'web/pkg/render-webgl2', features: 'webgl', profile: 'wasm-size', opt: '-Oz' },
 ];
@@ -48,12 +51,12 @@ export async function buildWasm(opts = {}) {
     // One cargo run per module (and its `with`): the renderer's two builds differ in features and share an output file.
     const profile = opts.optimize ? c.profile : 'release';
     const args = ['build', '--target', 'wasm32-unknown-unknown', '--profile', profile, '-p', c.crate];
-    if (c.with) args.push('-p', c.with.crate);
+    for (const w of c.with ?? []) args.push('-p', w.crate);
     if (c.features) args.push('--no-default-features', '--features', c.features);
     if (opts.optimize && c.shipArgs) args.push(...c.shipArgs);
     log(`cargo ${args.join(' ')}`);
     await must('cargo', args, { cwd: RUST });
-    for (const m of c.with ? [c, { ...c, ...c.with }] : [c]) await bindgen(m, profile, opts.optimize);
+    for (const m of [c, ...(c.with ?? []).map((w) => ({ ...c, ...w }))]) await bindgen(m, profile, opts.optimize);
   }
   // the kernels' named choices as a TS module (web/generated/choices.ts)
   if (crates.some((c) => c.crate === 'decflow-wasm')) await writeChoices();

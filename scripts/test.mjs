@@ -33,7 +33,8 @@ function runTee(cmd, args, opts = {}) {
 
 async function rustSuite() {
   const { code, out } = await runTee('cargo', ['test', '--release', '--no-fail-fast', '--workspace', '--exclude', 'decflow-wasm',
-    '--exclude', 'decflow-wasm-base', '--exclude', 'decflow-wasm-curves', '--exclude', 'decflow-render', '--color', 'never'], { cwd: RUST });
+    '--exclude', 'decflow-wasm-base', '--exclude', 'decflow-wasm-curves', '--exclude', 'decflow-wasm-mesh', '--exclude', 'decflow-wasm-surfaces',
+    '--exclude', 'decflow-render', '--color', 'never'], { cwd: RUST });
   return { name: 'rust', ...cargoCounts(code, out) };
 }
 

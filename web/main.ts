@@ -1,6 +1,7 @@
 // The app: the shell (tabs, routes, status) over the labs of the registry, and the kernels wasm each
 // lab names, loaded when a lab that needs it is first created: the Curves lab's small module
-// (./wasm/curve-kernels) or the full kernels (./wasm/kernels), each once per page.
+// (./wasm/curve-kernels), the Surfaces lab's (./wasm/surface-kernels) or the full kernels
+// (./wasm/kernels), each once per page.
 import './styles.css';
 import type { KernelsLoaders } from './app/lab';
 import { startShell } from './app/shell';
@@ -23,6 +24,7 @@ async function boot() {
   const kernels: KernelsLoaders = {
     all: () => import('./wasm/kernels').then((m) => m.loadKernels()).then(loaded),
     curves: () => import('./wasm/curve-kernels').then((m) => m.loadCurveKernels()).then(loaded),
+    surfaces: () => import('./wasm/surface-kernels').then((m) => m.loadSurfaceKernels()).then(loaded),
   };
   await startShell(LABS, kernels, status, statusEl).ready;
 }

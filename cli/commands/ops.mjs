@@ -26,7 +26,7 @@ export async function run(argv, { out }) {
   const mesh = loadMesh(k, positional[0]);
   let text;
   try {
-    text = guard(k, 'operators', () => mesh.operatorsJson(dual, laplacian));
+    text = guard(k, 'operators', () => k.meshOperatorsJson(mesh, dual, laplacian));
   } catch (e) {
     throw new CliError(`${positional[0]}: ${e.message}`);
   } finally {

@@ -208,7 +208,7 @@ describe('decflow hodge on real meshes', () => {
       const obj = join(SHARED!, 'meshes', `${name}.obj`);
       const bytes = readFileSync(obj);
       const mesh = k.Mesh.fromObjBytes(bytes);
-      expect(Array.from(mesh.operator('hodge1').values).some((w) => w <= 0)).toBe(true);
+      expect(Array.from(k.meshOperator(mesh, 'hodge1').values).some((w) => w <= 0)).toBe(true);
       const [pos, edges] = [mesh.positions, mesh.edges];
       mesh.free();
       const values = Array.from({ length: edges.length / 2 }, (_, e) => {

@@ -73,20 +73,20 @@ describe('the intrinsic Delaunay Laplacian', () => {
     const k = await loadKernels();
     const ico = k.icosphere(2);
     const mesh = k.Mesh.fromArrays(ico.positions, ico.faces);
-    const id = mesh.operator('laplacian:intrinsic-delaunay');
-    const cot = mesh.operator('laplacian');
+    const id = k.meshOperator(mesh, 'laplacian:intrinsic-delaunay');
+    const cot = k.meshOperator(mesh, 'laplacian');
     expect(Array.from(id.rows)).toEqual(Array.from(cot.rows));
     id.values.forEach((v: number, n: number) => expect(Math.abs(v - cot.values[n])).toBeLessThan(1e-12 * Math.max(1, Math.abs(v))));
     mesh.free();
     const bow = k.Mesh.fromArrays(new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1]), new Uint32Array([0, 1, 2, 1, 0, 3, 0, 1, 4]));
     let err: { code?: string } | undefined;
     try {
-      bow.operator('laplacian:intrinsic-delaunay');
+      k.meshOperator(bow, 'laplacian:intrinsic-delaunay');
     } catch (e) {
       err = e as { code?: string };
     }
     expect(err?.code).toBe('non-manifold');
-    expect(() => bow.operator('laplacian:nope')).toThrow(/unknown Laplacian 'nope'/);
+    expect(() => k.meshOperator(bow, 'laplacian:nope')).toThrow(/unknown Laplacian 'nope'/);
     bow.free();
     ico.free();
   });

@@ -47,10 +47,10 @@ describe('DEC operators as typed arrays', () => {
       const { positions, faces } = arraysOf(c);
       const mesh = k.Mesh.fromArrays(positions, faces);
       const nV = c.points.length;
-      const ops = JSON.parse(mesh.operatorsJson('circumcentric'));
+      const ops = JSON.parse(k.meshOperatorsJson(mesh, 'circumcentric'));
       const edges: [number, number][] = ops.edges;
       const diag = (name: string) => {
-        const t = mesh.operator(name) as Triplets;
+        const t = k.meshOperator(mesh, name) as Triplets;
         const d = denseOf(t);
         t.free();
         return d.map((row, i) => row[i]);
@@ -62,7 +62,7 @@ describe('DEC operators as typed arrays', () => {
       diag('hodge1').forEach((v, e) => near(v, star1Of(c, ...edges[e]), `⋆1 of edge ${edges[e].join('–')}`));
       // d0: −1 at each edge's tail, +1 at its head; d1: +1 where the face walks the edge as
       // oriented, −1 against it
-      const d0 = mesh.operator('d0') as Triplets, d1 = mesh.operator('d1') as Triplets;
+      const d0 = k.meshOperator(mesh, 'd0') as Triplets, d1 = k.meshOperator(mesh, 'd1') as Triplets;
       const D0 = denseOf(d0), D1 = denseOf(d1);
       edges.forEach(([a, b], e) => D0[e].forEach((v, i) => expect(v, `d0[${e},${i}]`).toBe(i === a ? -1 : i === b ? 1 : 0)));
       c.faces.forEach((f, fi) => {
@@ -74,7 +74,7 @@ describe('DEC operators as typed arrays', () => {
         }
         expect(Array.from(D1[fi]), `d1 row ${fi}`).toEqual(want);
       });
-      const L = mesh.operator('laplacian') as Triplets;
+      const L = k.meshOperator(mesh, 'laplacian') as Triplets;
       const got = denseOf(L), want = laplacianOf(c);
       for (let i = 0; i < nV; i++) for (let j = 0; j < nV; j++) near(got[i][j], want[i][j], `L[${i},${j}]`);
       [d0, d1, L].forEach((t) => t.free());
@@ -84,10 +84,10 @@ describe('DEC operators as typed arrays', () => {
   it('d1·d0 = 0 exactly and the cotan Laplacian is assembled as d0ᵀ⋆1d0 on an icosphere', () => {
     const ico = k.icosphere(2);
     const mesh = k.Mesh.fromArrays(ico.positions, ico.faces);
-    const d0 = mesh.operator('d0');
-    const d1 = mesh.operator('d1');
-    const s1 = mesh.operator('hodge1');
-    const L = mesh.operator('laplacian');
+    const d0 = k.meshOperator(mesh, 'd0');
+    const d1 = k.meshOperator(mesh, 'd1');
+    const s1 = k.meshOperator(mesh, 'hodge1');
+    const L = k.meshOperator(mesh, 'laplacian');
     const nV = mesh.vertexCount, nE = mesh.edgeCount;
     expect([d0.nrows, d0.ncols, d1.nrows, d1.ncols]).toEqual([nE, nV, mesh.faceCount, nE]);
     // Dense products on this small mesh (162 V) are fine for a test. (This checks the assembly

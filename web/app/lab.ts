@@ -11,6 +11,7 @@
 // owns the hash.
 import type { CurveKernels } from '../wasm/curve-kernels';
 import type { Kernels } from '../wasm/kernels';
+import type { SurfaceKernels } from '../wasm/surface-kernels';
 
 /** One panel of a lab, explained in a sentence, with the part of the seed survey ([Seed] in
  *  docs/references.md) it shows and the docs section (`page.md#anchor`) with its mathematics. */
@@ -44,7 +45,8 @@ export interface GpuReport {
 }
 
 /** What the shell gives a lab when it creates it: `kernels` is the module the lab names
- *  (`LabModule`: the full kernels; `CurvesLabModule`: the curves-only module). */
+ *  (`LabModule`: the full kernels; `CurvesLabModule`: the curves-only module;
+ *  `SurfacesLabModule`: the Surfaces module). */
 export interface LabContext<K = Kernels> {
   kernels: K;
   /** The starting state in the lab's URL vocabulary (the link's parameters when the page opened
@@ -103,11 +105,20 @@ export interface CurvesLabModule extends LabModuleBase {
   create(root: HTMLElement, ctx: LabContext<CurveKernels>): Promise<LabInstance>;
 }
 
+/** A lab module on the Surfaces lab's wasm (web/wasm/surface-kernels.ts,
+ *  docs/building.md#build-surfaces): the kernels without the DEC lab. */
+export interface SurfacesLabModule extends LabModuleBase {
+  kernels: 'surfaces';
+  /** Build the lab into `root` (an empty section). May load the lab's code first. */
+  create(root: HTMLElement, ctx: LabContext<SurfaceKernels>): Promise<LabInstance>;
+}
+
 /** Any lab of the registry. */
-export type AnyLabModule = LabModule | CurvesLabModule;
+export type AnyLabModule = LabModule | CurvesLabModule | SurfacesLabModule;
 
 /** How the shell loads each kernels module (once per page; main.ts also reports it in the status line). */
 export interface KernelsLoaders {
   all(): Promise<Kernels>;
   curves(): Promise<CurveKernels>;
+  surfaces(): Promise<SurfaceKernels>;
 }

@@ -157,8 +157,9 @@ class AppShell {
     return p;
   }
 
-  /** Build lab `id` into its section with the kernels it names (the full module, or the curves
-   *  module for a `CurvesLabModule`), then route to it if it is on screen. */
+  /** Build lab `id` into its section with the kernels it names (the full module, the curves
+   *  module for a `CurvesLabModule`, the Surfaces module for a `SurfacesLabModule`), then route to
+   *  it if it is on screen. */
   private async instantiate(id: LabName): Promise<void> {
     const lab = this.labs.find((l) => l.id === id)!;
     const link = parseHash(location.hash, this.ids);
@@ -168,7 +169,9 @@ class AppShell {
     const root = this.roots.get(id)!;
     const instance = lab.kernels === 'curves'
       ? await lab.create(root, { ...ctx, kernels: await this.kernels.curves() })
-      : await lab.create(root, { ...ctx, kernels: await this.kernels.all() });
+      : lab.kernels === 'surfaces'
+        ? await lab.create(root, { ...ctx, kernels: await this.kernels.surfaces() })
+        : await lab.create(root, { ...ctx, kernels: await this.kernels.all() });
     this.running.set(id, instance);
     this.lastPlaying.set(id, instance.playing);
     this.createdWith.set(id, params.toString());

@@ -2,7 +2,7 @@
 // named experiment: figure-2, figure-3, …), src (an OBJ, same origin) | example, operators, step,
 // race, autoplay, colormap, normalize, wireframe, controls, plots. The lab (and with it the renderer wasm) is imported on first use.
 import { EXAMPLES } from '../labs/surfaces/examples';
-import { loadKernels } from '../wasm/kernels';
+import { loadSurfaceKernels } from '../wasm/surface-kernels';
 import { importError } from '../wasm/load';
 import { SURFACE_ATTRIBUTES, surfaceConfig } from './attrs';
 import { DecflowElement } from './base-element';
@@ -28,7 +28,7 @@ export class DecflowSurface extends DecflowElement {
   protected async build(): Promise<void> {
     const cfg = surfaceConfig((n) => this.getAttribute(n), Object.keys(EXAMPLES));
     const [kernels, { createSurfacesLab }, obj] = await Promise.all([
-      loadKernels(),
+      loadSurfaceKernels(),
       import('../labs/surfaces/lab').catch((e) => {
         throw importError("the Surfaces lab's script", e);
       }),

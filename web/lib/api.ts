@@ -121,7 +121,7 @@ export class Mesh {
 
   /** One DEC operator as a sparse matrix. */
   operator(name: OperatorName): SparseMatrix {
-    const t = guard(`operator ${name}`, () => this.m.operator(name));
+    const t = guard(`operator ${name}`, () => k().meshOperator(this.m, name));
     try {
       return { nrows: t.nrows, ncols: t.ncols, rows: t.rows, cols: t.cols, values: t.values };
     } finally {

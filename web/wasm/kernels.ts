@@ -1,51 +1,19 @@
-// Loads the kernels wasm once (shared by every lab) and turns Rust panics into JS Errors with the
-// panic message, so no bare "unreachable executed" ever reaches the page. The wasm is fetched and
-// compiled once per page: the page instantiates the compiled module and hands the same module to
-// each flow worker (kernelsModule), which instantiates it without fetching or compiling.
+// Loads the full kernels wasm once (the DEC lab, the library's API and course elements but
+// <decflow-surface>) and turns Rust panics into JS Errors with the panic message, so no bare
+// "unreachable executed" ever reaches the page. The wasm is fetched and compiled once per page
+// (./load#sharedWasm). The Surfaces lab runs on its own smaller module (./surface-kernels,
+// docs/building.md#build-surfaces), the Curves lab on the curves module (./curve-kernels).
 import init, * as k from '../pkg/kernels/decflow_wasm.js';
 import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
 import { guardWith } from './guard';
-import { compileWasm, initWasmModule } from './load';
+import { sharedWasm } from './load';
 import type { ErrorCodeName } from '../generated/choices';
 
 export type Kernels = typeof k;
 export type { DecComplex, Mesh, MeshData } from '../pkg/kernels/decflow_wasm.js';
-let compiling: Promise<WebAssembly.Module> | undefined;
-let loading: Promise<Kernels> | undefined;
-
-let compiled: WebAssembly.Module | undefined;
-
-/** The kernels wasm, compiled once (a failure is not kept: the next call tries again). */
-export function kernelsModule(): Promise<WebAssembly.Module> {
-  compiling ??= compileWasm(wasmUrl, 'the kernels wasm').then(
-    (m) => (compiled = m),
-    (e) => {
-      compiling = undefined;
-      throw e;
-    },
-  );
-  return compiling;
-}
-
-/** The compiled kernels module once kernelsModule (or loadKernels) has resolved, for a worker's
- *  first message; undefined before (the worker then fetches and compiles its own). */
-export function compiledKernels(): WebAssembly.Module | undefined {
-  return compiled;
-}
-
-export function loadKernels(): Promise<Kernels> {
-  // A failure names the wasm's URL (./load) and is not kept: the next call tries again.
-  loading ??= kernelsModule()
-    .then((m) => initWasmModule(init, m, 'the kernels wasm'))
-    .then(
-      () => k,
-      (e) => {
-        loading = undefined;
-        throw e;
-      },
-    );
-  return loading;
-}
+/** The kernels instantiated in this thread (fetched and compiled once). A failure names the
+ *  wasm's URL (./load) and is not kept: the next call tries again. */
+export const loadKernels: () => Promise<Kernels> = sharedWasm(init, wasmUrl, 'the kernels wasm', k).load;
 
 /** An error thrown by the kernels: its stable `code` and whether halving the step is the fix. */
 export interface KernelError extends Error {

@@ -79,3 +79,43 @@ export function importError(what: string, e: unknown): LoadError {
   if (!url) return new LoadError(what, '', reason);
   return new LoadError(what, url, reason.replace(url, '').replace(/[\s:]+$/, '') || 'failed');
 }
+
+/** A wasm module that a page compiles once and shares with its workers (./kernels, ./surface-kernels). */
+export interface SharedWasm<N> {
+  /** The module, fetched and compiled once (a failure is not kept: the next call tries again). */
+  module(): Promise<WebAssembly.Module>;
+  /** The compiled module once `module` (or `load`) has resolved, for a worker's first message;
+   *  undefined before (the worker then fetches and compiles its own). */
+  compiled(): WebAssembly.Module | undefined;
+  /** The module instantiated in this thread: its namespace `ns` (a failure is not kept). */
+  load(): Promise<N>;
+}
+
+/**
+ * The compile-once loader of a wasm-bindgen module (`init`, its `url`, its namespace `ns`), whose
+ * errors name `what` and the URL (LoadError).
+ */
+export function sharedWasm<N>(init: (o: { module_or_path: WebAssembly.Module }) => Promise<unknown>, url: string, what: string, ns: N): SharedWasm<N> {
+  let compiling: Promise<WebAssembly.Module> | undefined;
+  let loading: Promise<N> | undefined;
+  let compiled: WebAssembly.Module | undefined;
+  const module = () =>
+    (compiling ??= compileWasm(url, what).then(
+      (m) => (compiled = m),
+      (e) => {
+        compiling = undefined;
+        throw e;
+      },
+    ));
+  const load = () =>
+    (loading ??= module()
+      .then((m) => initWasmModule(init, m, what))
+      .then(
+        () => ns,
+        (e) => {
+          loading = undefined;
+          throw e;
+        },
+      ));
+  return { module, compiled: () => compiled, load };
+}

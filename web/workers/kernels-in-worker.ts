@@ -1,8 +1,8 @@
-// The kernels in a worker (the flow workers, the OBJ reader): instantiated from the page's compiled
-// module when the first message brings one (web/wasm/kernels.ts#kernelsModule), else fetched and
-// compiled here. Once per worker.
-import init from '../pkg/kernels/decflow_wasm.js';
-import wasmUrl from '../pkg/kernels/decflow_wasm_bg.wasm?url';
+// The Surfaces lab's kernels in a worker (the flow workers, the OBJ reader): the Surfaces module
+// (web/wasm/surface-kernels.ts, docs/building.md#build-surfaces), instantiated from the page's
+// compiled module when the first message brings one, else fetched and compiled here. Once per worker.
+import init from '../pkg/surfaces/decflow_surfaces.js';
+import wasmUrl from '../pkg/surfaces/decflow_surfaces_bg.wasm?url';
 import { initWasm, initWasmModule } from '../wasm/load';
 
 let ready: Promise<void> | undefined;

@@ -2,7 +2,7 @@
 // page (docs/building.md#build-obj-worker). The mesh goes back first, as transferred typed arrays, so
 // the lab draws it at once; the mesh report (topology, genus, problems) follows. One file per worker:
 // the lab starts one per file and it closes itself when done, giving its memory back.
-import { Mesh, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
+import { Mesh, takeLastPanic } from '../pkg/surfaces/decflow_surfaces.js';
 import type { MeshInfo } from '../wasm/mesh-info';
 import { splitCorners, type SeamSplit } from '../widgets/seams';
 import { startKernels } from './kernels-in-worker';

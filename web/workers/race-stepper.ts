@@ -3,7 +3,7 @@
 // its quality guard allows; conformal: the largest τ the guards accept; explicit MCF: a fraction of
 // its power-iteration limit), built on the positions the race starts from. Its step reports carry
 // W, volume, area and the QC mean against the input, as the panels' numbers read them.
-import type { Mesh } from '../pkg/kernels/decflow_wasm.js';
+import type { Mesh } from '../pkg/surfaces/decflow_surfaces.js';
 import type { FlowReport, RaceSummary } from './surface-flow-protocol';
 
 /** The wasm RaceFlow as the worker uses it. */

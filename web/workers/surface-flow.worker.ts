@@ -5,8 +5,8 @@
 // and goes on at the smaller step.
 // The kernels come as the page's compiled WebAssembly.Module in the first 'init' message.
 // Cancelling = the page terminates this worker and starts a fresh one from the last state it received.
-import * as wasm from '../pkg/kernels/decflow_wasm.js';
-import { Mesh, SurfaceFlow, takeLastPanic } from '../pkg/kernels/decflow_wasm.js';
+import * as wasm from '../pkg/surfaces/decflow_surfaces.js';
+import { Mesh, SurfaceFlow, takeLastPanic } from '../pkg/surfaces/decflow_surfaces.js';
 import type { ErrorCodeName } from '../generated/choices';
 import { startKernels } from './kernels-in-worker';
 import { race } from './race-loop';

@@ -1,7 +1,7 @@
 //! Benchmark cases for `npm run bench`: the same Rust code the native runner times
 //! (`decflow-bench`), timed here by the JS harness with `performance.now()` around `run()`.
 
-use crate::error::{invalid, now_ms};
+use decflow_wasm_mesh::error::{invalid, now_ms};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 

@@ -3,9 +3,8 @@
 //! numbering of OBJ files, for the CLI). Typed arrays in and out; results are the kernels' serde
 //! reports as JSON; names are parsed by the kernels' named choices (`builtin_complex`,
 //! `cochain_operator`, `dual_area`, `inner_product` in `choicesJson()`); errors are JS `Error`s
-//! with the kernels' `code` ([`crate::error`]).
+//! with the kernels' `code` (`decflow_wasm_base`).
 
-use crate::error::{coded, invalid, js_error};
 use decflow_kernels::core::{KernelError, NamedChoice};
 use decflow_kernels::dec::geometry::DualArea;
 use decflow_kernels::dec::obj;
@@ -13,6 +12,7 @@ use decflow_kernels::hodge::lab::{CochainOp, DecLab};
 use decflow_kernels::hodge::lab_input;
 use decflow_kernels::hodge::reports::MeshTools;
 use decflow_kernels::hodge::InnerProduct;
+use decflow_wasm_base::{coded, invalid, js_error};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 

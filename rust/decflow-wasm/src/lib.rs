@@ -1,13 +1,17 @@
-//! decflow-wasm: the wasm-bindgen facade over `decflow-kernels`, with no logic of its own.
+//! decflow-wasm: the wasm-bindgen facade over `decflow-kernels`, with no logic of its own — the
+//! full kernels module (the DEC lab, the CLI, Node, the library).
 //!
 //! Typed arrays and numbers in and out; options in as one JSON object (parsed into the kernels'
 //! typed options); reports out as the kernels' serde JSON; errors thrown as JS `Error`s carrying
-//! the kernel's `code` and `retrySmallerStep` ([`error`]). One class per family: [`SurfaceFlow`]
-//! over the kernels' `SurfaceStepper` (implicit MCF or the conformal flow, chosen by
-//! `options.flow`), [`RaceFlow`] over the kernels' race (the seed's Figure 3: a flow at its own
-//! largest stable step), and, from `decflow-wasm-base` (which the Curves lab's own small module
-//! `decflow-wasm-curves` exports too: docs/building.md#build-curves), [`CurveFlow`] over the curves'
-//! `CurveStepper`, the panic capture and the version. Every named choice is exported by
+//! the kernel's `code` and `retrySmallerStep` (`decflow_wasm_base`). One class per family: from
+//! `decflow-wasm-mesh` (which the Surfaces lab's own module `decflow-wasm-surfaces` exports too:
+//! docs/building.md#build-surfaces) [`Mesh`], [`SurfaceFlow`] over the kernels' `SurfaceStepper`
+//! (implicit MCF or the conformal flow, chosen by `options.flow`) and [`RaceFlow`] over the kernels'
+//! race (the seed's Figure 3: a flow at its own largest stable step); from `decflow-wasm-base`
+//! (which the Curves lab's own small module `decflow-wasm-curves` exports too:
+//! docs/building.md#build-curves) [`CurveFlow`] over the curves' `CurveStepper`, the panic capture
+//! and the version; here alone the DEC lab ([`DecComplex`]), the operators of a mesh
+//! ([`mesh_operators_json`], [`mesh_operator`]) and the simplicial complexes ([`complex_json`]). Every named choice is exported by
 //! [`choices_json`]. A Rust panic cannot unwind on wasm32, so a panic hook records its message;
 //! the JS wrapper (`web/wasm/kernels.ts`, `cli/wasm.mjs`) reads it with `takeLastPanic()`.
 
@@ -15,23 +19,17 @@
 
 #[cfg(feature = "bench")]
 mod bench;
-mod dec;
 mod dec_lab;
-mod error;
-mod mesh;
-mod race;
-mod surface;
+mod ops;
 
 #[cfg(feature = "bench")]
 pub use bench::*;
-pub use dec::*;
 pub use dec_lab::*;
 pub use decflow_wasm_base::*;
-pub use mesh::*;
+pub use decflow_wasm_mesh::*;
 #[cfg(not(feature = "bench"))]
 pub use no_bench::*;
-pub use race::*;
-pub use surface::*;
+pub use ops::*;
 
 use wasm_bindgen::prelude::*;
 

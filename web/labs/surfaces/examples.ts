@@ -5,7 +5,7 @@
 // stops at convergence or, on a torus under MCF, at the tube's pinch (measured with
 // `node scripts/example-run.mjs`, which reads the same file).
 import { SURFACE_EXAMPLE, type SurfaceExampleName } from '../../generated/choices';
-import { guard, type Kernels, type Mesh } from '../../wasm/kernels';
+import { guard, type Mesh, type SurfaceKernels } from '../../wasm/surface-kernels';
 import DEFAULTS from './example-defaults.json';
 import type { ParamValues } from './flows';
 import { exampleChart, type ChartUv } from './texture';
@@ -27,7 +27,7 @@ export function exampleTitle(id: string, vertices: number): string {
 }
 
 /** Example `id` as the kernels' Mesh, with its texture coordinates where its shape has a chart. */
-export function loadExample(k: Kernels, id: string, resolution?: number): { mesh: Mesh; chart?: ChartUv } {
+export function loadExample(k: SurfaceKernels, id: string, resolution?: number): { mesh: Mesh; chart?: ChartUv } {
   const ex = EXAMPLES[id];
   if (!ex) throw new Error(`unknown example '${id}'`);
   return guard(`example ${ex.label}`, () => {

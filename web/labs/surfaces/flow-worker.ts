@@ -3,7 +3,7 @@
 // failed or cancelled step loses nothing: the panel keeps the last good state. No DOM.
 import type { ColorField, FlowOptions, FlowReport, FromWorker, RaceSummary, ToWorker } from '../../workers/surface-flow-protocol';
 import type { ErrorCodeName } from '../../generated/choices';
-import { compiledKernels } from '../../wasm/kernels';
+import { compiledSurfaceKernels } from '../../wasm/surface-kernels';
 import type { PanelMesh } from './state';
 
 /** Why a flow stopped: the kernels' message and error code (typed across the boundary). */
@@ -57,7 +57,7 @@ export class FlowWorker {
       this.settle();
       this.pending = resolve;
       // the page's compiled kernels: the worker instantiates them, no fetch, no compile
-      const msg: ToWorker = { type: 'init', positions: mesh.positions.slice(), faces: mesh.faces.slice(), options, module: compiledKernels(), race };
+      const msg: ToWorker = { type: 'init', positions: mesh.positions.slice(), faces: mesh.faces.slice(), options, module: compiledSurfaceKernels(), race };
       w.postMessage(msg);
     });
   }

@@ -1,10 +1,12 @@
-// The Surfaces lab as a Lab module (web/app/lab.ts): what the registry lists. The lab's code
-// (./lab, the renderer, the workers) loads when the lab is created.
-import type { LabModule } from '../../app/lab';
+// The Surfaces lab as a Lab module (web/app/lab.ts): what the registry lists. It runs on the
+// Surfaces module (web/wasm/surface-kernels.ts); the lab's code (./lab, the renderer, the workers)
+// loads when the lab is created.
+import type { SurfacesLabModule } from '../../app/lab';
 import { surfaceSnippet } from '../../embed/snippet';
 
-export const surfacesLab: LabModule = {
+export const surfacesLab: SurfacesLabModule = {
   id: 'surfaces',
+  kernels: 'surfaces',
   title: 'Surfaces',
   embed: { id: 'surface-embed', snippet: (params, moduleUrl) => surfaceSnippet(params, { moduleUrl, controls: true, plots: true }) },
   async create(root, ctx) {

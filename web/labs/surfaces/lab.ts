@@ -4,7 +4,7 @@
 // state in ./state, the controls in ./controls, the panels in ./flow-panel, the runner in ./runner,
 // the views in ./views, the URL codec in ./url.
 import type { GpuReport, HelpEntry, LabInstance, Shortcut } from '../../app/lab';
-import { guard, type Kernels, type Mesh } from '../../wasm/kernels';
+import { guard, type Mesh, type SurfaceKernels } from '../../wasm/surface-kernels';
 import type { MeshInfo } from '../../wasm/mesh-info';
 import { Controls } from './controls';
 import { EXAMPLES, exampleDefaults, exampleTitle, exampleVertices, loadExample } from './examples';
@@ -62,7 +62,7 @@ class SurfacesLabView {
   private asked = 0;
   readonly gpu: Promise<GpuReport>;
 
-  constructor(private readonly root: HTMLElement, private readonly kernels: Kernels, private readonly opts: SurfacesLabOptions) {
+  constructor(private readonly root: HTMLElement, private readonly kernels: SurfaceKernels, private readonly opts: SurfacesLabOptions) {
     root.classList.add('surfaces-lab');
     root.classList.toggle('no-controls', opts.controls === false);
     root.classList.toggle('no-plots', opts.plots === false);
@@ -400,7 +400,7 @@ class SurfacesLabView {
 }
 
 /** Build the Surfaces lab into `root` (see SurfacesLabOptions). */
-export function createSurfacesLab(root: HTMLElement, kernels: Kernels, opts: SurfacesLabOptions = {}): SurfacesLab {
+export function createSurfacesLab(root: HTMLElement, kernels: SurfaceKernels, opts: SurfacesLabOptions = {}): SurfacesLab {
   const lab = new SurfacesLabView(root, kernels, opts);
   const shortcuts: Shortcut[] = [
     { key: ' ', label: 'play / pause', run: () => lab.togglePlay() },

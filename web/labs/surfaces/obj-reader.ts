@@ -2,7 +2,7 @@
 // the mesh as soon as it is parsed, its report (the info panel's numbers) when the slower
 // diagnostics are done. The bytes are transferred to the worker (the caller gives up its copy).
 import type { FromObjReader } from '../../workers/obj-read-protocol';
-import { compiledKernels } from '../../wasm/kernels';
+import { compiledSurfaceKernels } from '../../wasm/surface-kernels';
 import type { MeshInfo } from '../../wasm/mesh-info';
 import type { SeamSplit } from '../../widgets/seams';
 
@@ -39,6 +39,6 @@ export function readObjOffThread(bytes: Uint8Array): Promise<ReadObj> {
     // a worker whose script did not load reports an error without a message
     w.onerror = (e) => fail(e.message ? `the OBJ reader failed: ${e.message}` : 'could not start the OBJ reader (its script did not load)');
     const buf = bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength ? bytes.buffer : bytes.slice().buffer;
-    w.postMessage({ bytes: buf, module: compiledKernels() }, [buf as ArrayBuffer]);
+    w.postMessage({ bytes: buf, module: compiledSurfaceKernels() }, [buf as ArrayBuffer]);
   });
 }

@@ -4,7 +4,7 @@
 // seams); neither: undefined, and the texture patterns are a solid checker of the input positions.
 // Made once per mesh: the coordinates belong to the input and never change under a flow.
 import { SURFACE_EXAMPLE } from '../../generated/choices';
-import type { Mesh } from '../../wasm/kernels';
+import type { Mesh } from '../../wasm/surface-kernels';
 import { splitChart, splitCorners, type SeamSplit, type UvChart } from '../../widgets/seams';
 
 /** An example's texture coordinates: (u, v) per vertex and how they wrap. */

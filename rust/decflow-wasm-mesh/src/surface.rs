@@ -64,7 +64,8 @@ impl SurfaceFlow {
     pub fn adaptive_step(&mut self, dt: f64, max_halvings: Option<u32>) -> Result<String, JsValue> {
         let inner = &mut self.inner;
         timed(|mark| {
-            let r = adaptive_step(&mut **inner, dt, max_halvings.unwrap_or(MAX_HALVINGS), mark).map_err(|e| js_error(&e))?;
+            let r = adaptive_step(&mut **inner, dt, max_halvings.unwrap_or(MAX_HALVINGS), mark)
+                .map_err(|e| js_error(&e))?;
             Ok(serde_json::to_value(r).expect("reports serialise"))
         })
     }

@@ -1,15 +1,15 @@
 //! Errors across the boundary: the JS `Error` of a kernel error (with its `code` and
 //! `retrySmallerStep`) is `decflow_wasm_base`'s, shared with the Curves lab's module; here the
-//! helpers of the mesh facade.
+//! helpers of the mesh facade (also used by the full kernels' own exports, `decflow-wasm`).
 
-pub(crate) use decflow_wasm_base::{coded, invalid, js_error};
+pub use decflow_wasm_base::{coded, invalid, js_error};
 use wasm_bindgen::prelude::*;
 
 /// Positions and triangles.
-pub(crate) type Triples = (Vec<[f64; 3]>, Vec<[u32; 3]>);
+pub type Triples = (Vec<[f64; 3]>, Vec<[u32; 3]>);
 
 /// Flat xyz → points, or `invalid-option`.
-pub(crate) fn triples(positions: &[f64], faces: &[u32]) -> Result<Triples, JsValue> {
+pub fn triples(positions: &[f64], faces: &[u32]) -> Result<Triples, JsValue> {
     if positions.len() % 3 != 0 || faces.len() % 3 != 0 {
         return Err(invalid("positions and faces must come in triples"));
     }
@@ -19,7 +19,7 @@ pub(crate) fn triples(positions: &[f64], faces: &[u32]) -> Result<Triples, JsVal
 }
 
 /// Milliseconds from the host's `performance.now()` (0 if there is none).
-pub(crate) fn now_ms() -> f64 {
+pub fn now_ms() -> f64 {
     let perf = js_sys::Reflect::get(&js_sys::global(), &JsValue::from_str("performance")).unwrap_or(JsValue::UNDEFINED);
     js_sys::Reflect::get(&perf, &JsValue::from_str("now"))
         .ok()

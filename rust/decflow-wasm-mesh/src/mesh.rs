@@ -46,7 +46,11 @@ impl MeshData {
 
 impl MeshData {
     fn from_mesh((mesh, p): (TriangleMesh, Vec<[f64; 3]>)) -> Self {
-        MeshData { positions: p.iter().flatten().copied().collect(), faces: mesh.faces().iter().flatten().copied().collect(), uvs: None }
+        MeshData {
+            positions: p.iter().flatten().copied().collect(),
+            faces: mesh.faces().iter().flatten().copied().collect(),
+            uvs: None,
+        }
     }
 }
 
@@ -65,7 +69,9 @@ pub fn torus_mesh(big_r: f64, r: f64, nu: usize, nv: usize) -> Result<MeshData, 
     if nu.saturating_mul(nv) > 4_000_000 {
         return Err(invalid("torusMesh: at most 4M vertices"));
     }
-    surfaces::torus(big_r, r, nu, nv).map(MeshData::from_mesh).ok_or_else(|| invalid("torusMesh: need 0 < r < R and nu, nv ≥ 3"))
+    surfaces::torus(big_r, r, nu, nv)
+        .map(MeshData::from_mesh)
+        .ok_or_else(|| invalid("torusMesh: need 0 < r < R and nu, nv ≥ 3"))
 }
 
 /// The generated example surface `name` (a `surface_example` choice) at `resolution` (its default

@@ -1,15 +1,12 @@
-//! The DEC core across the boundary: meshes from OBJ text or bytes, their diagnostics (the
-//! kernels' `MeshReport`), operators as triplets, abstract simplicial complexes and their Betti
-//! numbers. The JSON is the kernels' serde output (the CLI's `info`, `ops`, `complex` keys).
+//! Meshes across the boundary: from OBJ text or bytes, their diagnostics (the kernels'
+//! `MeshReport`), back to OBJ text. The JSON is the kernels' serde output (the CLI's `info` keys).
+//! The operators as triplets and the abstract simplicial complexes are the full kernels' alone
+//! (`decflow-wasm`, its `ops` module).
 
-use crate::error::{coded, invalid, js_error, triples};
-use decflow_kernels::core::NamedChoice;
+use crate::error::{coded, invalid, triples};
 use decflow_kernels::dec::diagnostics::report::{MeshReport, SourceInfo};
-use decflow_kernels::dec::geometry::{DualArea, MeshGeometry};
 use decflow_kernels::dec::obj::TexCoords;
-use decflow_kernels::dec::operators::export::{operator_by_name, operators_report, triplets};
-use decflow_kernels::dec::operators::laplacian::LaplacianKind;
-use decflow_kernels::dec::{obj, SimplicialComplex, TriangleMesh};
+use decflow_kernels::dec::{obj, TriangleMesh};
 use wasm_bindgen::prelude::*;
 
 /// A triangle mesh: connectivity plus positions, as read from an OBJ file, and its texture
@@ -142,40 +139,6 @@ impl Mesh {
         serde_json::to_string(&r).expect("reports serialise")
     }
 
-    /// DEC operators as JSON: `edges`, `hodge0`, `hodge1`, `hodge2` (diagonals), `d0`, `d1` and the
-    /// PSD `laplacian` of kind `laplacian` (default cotan), triplets `[row, col, value]` in
-    /// row-major order. `dual` (a `dual_area` name, default barycentric) picks ⋆0.
-    #[wasm_bindgen(js_name = operatorsJson)]
-    pub fn operators_json(&self, dual: &str, laplacian: Option<String>) -> Result<String, JsValue> {
-        let dual = if dual.is_empty() {
-            DualArea::default()
-        } else {
-            DualArea::from_name_or_message(dual).map_err(invalid)?
-        };
-        let kind = match laplacian.as_deref() {
-            None | Some("") => LaplacianKind::default(),
-            Some(k) => LaplacianKind::from_name_or_message(k).map_err(invalid)?,
-        };
-        let r = operators_report(&self.mesh, &self.positions, dual, kind).map_err(|e| js_error(&e))?;
-        Ok(serde_json::to_string(&r).expect("reports serialise"))
-    }
-
-    /// One operator as typed-array triplets (row-major): a `mesh_operator` name (`d0`, `d1`,
-    /// `hodge0`…, `hodge0_inv`…, `laplacian` (cotan), `umbrella`, `scale_umbrella`) or
-    /// `laplacian:KIND` for any Laplacian kind (`laplacian:intrinsic-delaunay`).
-    pub fn operator(&self, name: &str) -> Result<Triplets, JsValue> {
-        let g = MeshGeometry::new(&self.mesh, &self.positions).map_err(coded)?;
-        let mat = operator_by_name(&g, name).map_err(|e| js_error(&e))?;
-        let t = triplets(&mat);
-        Ok(Triplets {
-            nrows: mat.nrows(),
-            ncols: mat.ncols(),
-            rows: t.iter().map(|x| x.0 as u32).collect(),
-            cols: t.iter().map(|x| x.1 as u32).collect(),
-            values: t.iter().map(|x| x.2).collect(),
-        })
-    }
-
     /// Write as OBJ text at full precision (with the texture coordinates, when kept).
     #[wasm_bindgen(js_name = toObj)]
     pub fn to_obj(&self) -> String {
@@ -184,9 +147,15 @@ impl Mesh {
 }
 
 impl Mesh {
-    /// The connectivity, for the classes that run flows on a mesh (`RaceFlow`).
-    pub(crate) fn triangle_mesh(&self) -> &TriangleMesh {
+    /// The connectivity, for the classes that run flows on a mesh (`RaceFlow`) and the full
+    /// kernels' operator exports (`decflow-wasm`).
+    pub fn triangle_mesh(&self) -> &TriangleMesh {
         &self.mesh
+    }
+
+    /// The vertex positions (for the full kernels' operator exports).
+    pub fn vertex_positions(&self) -> &[[f64; 3]] {
+        &self.positions
     }
 }
 
@@ -266,41 +235,4 @@ pub fn obj_text(
         _ => None,
     };
     Ok(obj::write_obj_textured(&p, &f, tex.as_ref()))
-}
-
-/// An abstract simplicial complex of dimension ≤ 3 from its maximal simplices, given flat:
-/// `sizes[i]` vertices each, concatenated in `vertices`. Returns JSON `dimension`, `f_vector`,
-/// `euler_characteristic`, `betti`.
-#[wasm_bindgen(js_name = complexJson)]
-pub fn complex_json(sizes: &[u32], vertices: &[u32]) -> Result<String, JsValue> {
-    let cx = SimplicialComplex::from_flat(sizes, vertices).map_err(|e| js_error(&e))?;
-    Ok(serde_json::to_string(&cx.report()).expect("reports serialise"))
-}
-
-/// A sparse matrix as triplets (typed arrays).
-#[wasm_bindgen]
-pub struct Triplets {
-    #[wasm_bindgen(readonly)]
-    pub nrows: usize,
-    #[wasm_bindgen(readonly)]
-    pub ncols: usize,
-    rows: Vec<u32>,
-    cols: Vec<u32>,
-    values: Vec<f64>,
-}
-
-#[wasm_bindgen]
-impl Triplets {
-    #[wasm_bindgen(getter)]
-    pub fn rows(&self) -> Vec<u32> {
-        self.rows.clone()
-    }
-    #[wasm_bindgen(getter)]
-    pub fn cols(&self) -> Vec<u32> {
-        self.cols.clone()
-    }
-    #[wasm_bindgen(getter)]
-    pub fn values(&self) -> Vec<f64> {
-        self.values.clone()
-    }
 }
