@@ -89,6 +89,10 @@ impl Adjacency {
     pub fn get(&self, i: usize) -> &[u32] {
         &self.items[self.ptr[i]..self.ptr[i + 1]]
     }
+    /// Number of items adjacent to element `i`.
+    pub fn count(&self, i: usize) -> usize {
+        self.ptr[i + 1] - self.ptr[i]
+    }
     /// Number of elements.
     pub fn len(&self) -> usize {
         self.ptr.len() - 1
@@ -99,12 +103,6 @@ impl Adjacency {
     }
 }
 
-#[derive(Clone, Debug)]
-struct Connectivity {
-    vertex_faces: Adjacency,
-    edge_faces: Adjacency,
-}
-
 /// Triangle-mesh connectivity with DDG edge numbering (module docs).
 #[derive(Clone, Debug)]
 pub struct TriangleMesh {
@@ -112,7 +110,8 @@ pub struct TriangleMesh {
     faces: Vec<[u32; 3]>,
     edges: Vec<[u32; 2]>,
     face_edges: Vec<[(u32, i8); 3]>,
-    cache: OnceCell<Connectivity>,
+    vertex_faces: OnceCell<Adjacency>,
+    edge_faces: OnceCell<Adjacency>,
     vertex_edges: OnceCell<Adjacency>,
 }
 
@@ -130,7 +129,15 @@ impl TriangleMesh {
             }
         }
         let (edges, face_edges) = number_edges(n_vertices, &faces);
-        Ok(TriangleMesh { n_vertices, faces, edges, face_edges, cache: OnceCell::new(), vertex_edges: OnceCell::new() })
+        Ok(TriangleMesh {
+            n_vertices,
+            faces,
+            edges,
+            face_edges,
+            vertex_faces: OnceCell::new(),
+            edge_faces: OnceCell::new(),
+            vertex_edges: OnceCell::new(),
+        })
     }
 
     /// Number of vertices (including unreferenced ones).
@@ -169,28 +176,43 @@ impl TriangleMesh {
         })
     }
 
-    fn conn(&self) -> &Connectivity {
-        self.cache.get_or_init(|| {
+    /// True when some face repeats a vertex index (its incidence lists are deduplicated).
+    fn has_repeats(&self) -> bool {
+        self.faces.iter().any(|f| f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+    }
+    /// The faces of every vertex (each once, increasing), built on the first request; each
+    /// incidence list is built on its own, so asking for the edges' faces does not build this one.
+    pub fn vertex_face_lists(&self) -> &Adjacency {
+        self.vertex_faces.get_or_init(|| {
             let vf = self.faces.iter().enumerate().flat_map(|(fi, f)| f.iter().map(move |&v| (v, fi as u32)));
+            let mut a = Adjacency::build(self.n_vertices, vf);
+            // a face listing the same vertex twice (repeated vertex) appears once
+            if self.has_repeats() {
+                dedup_lists(&mut a);
+            }
+            a
+        })
+    }
+    /// The faces of every edge (each once, increasing), built on the first request.
+    pub fn edge_face_lists(&self) -> &Adjacency {
+        self.edge_faces.get_or_init(|| {
             let ef =
                 self.face_edges.iter().enumerate().flat_map(|(fi, fe)| fe.iter().map(move |&(e, _)| (e, fi as u32)));
-            let mut edge_faces = Adjacency::build(self.edges.len(), ef);
-            let mut vertex_faces = Adjacency::build(self.n_vertices, vf);
-            // a face listing the same edge or vertex twice (repeated vertex) appears once
-            if self.faces.iter().any(|f| f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
-                dedup_lists(&mut edge_faces);
-                dedup_lists(&mut vertex_faces);
+            let mut a = Adjacency::build(self.edges.len(), ef);
+            // a face listing the same edge twice (repeated vertex) appears once
+            if self.has_repeats() {
+                dedup_lists(&mut a);
             }
-            Connectivity { vertex_faces, edge_faces }
+            a
         })
     }
     /// Faces containing vertex `v` (each once, increasing). Cached.
     pub fn vertex_faces(&self, v: usize) -> &[u32] {
-        self.conn().vertex_faces.get(v)
+        self.vertex_face_lists().get(v)
     }
     /// Faces containing edge `e` (each once, increasing). Cached.
     pub fn edge_faces(&self, e: usize) -> &[u32] {
-        self.conn().edge_faces.get(e)
+        self.edge_face_lists().get(e)
     }
     /// Edges incident to vertex `v` (increasing). Cached.
     pub fn vertex_edges(&self, v: usize) -> &[u32] {

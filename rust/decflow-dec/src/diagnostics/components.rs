@@ -24,31 +24,50 @@ fn marks(n: usize, items: impl Iterator<Item = u32>) -> Vec<bool> {
     b
 }
 
+/// Root of `x` in the forest `parent`, halving the path on the way.
+fn root(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        let up = parent[parent[x as usize] as usize];
+        parent[x as usize] = up;
+        x = up;
+    }
+    x
+}
+
+/// Joins the classes of `a` and `b` under the smaller root.
+fn join(parent: &mut [u32], a: u32, b: u32) {
+    let (ra, rb) = (root(parent, a), root(parent, b));
+    parent[ra.max(rb) as usize] = ra.min(rb);
+}
+
 /// Components of faces through shared vertices: the component of each vertex (`u32::MAX` when
-/// unreferenced), numbered in order of their first face, and the number of components.
+/// unreferenced), numbered in order of their first face, and the number of components. A
+/// union–find over the vertices, flattened once (every vertex under its root) before the faces
+/// are numbered.
 pub(super) fn vertex_components(mesh: &TriangleMesh) -> (Vec<u32>, usize) {
     let nv = mesh.n_vertices();
-    let mut uf = UnionFind::new(nv);
+    let mut parent: Vec<u32> = (0..nv as u32).collect();
     for f in mesh.faces() {
-        let _ = uf.union(f[0], f[1], 0);
-        let _ = uf.union(f[0], f[2], 0);
+        join(&mut parent, f[0], f[1]);
+        join(&mut parent, f[0], f[2]);
     }
+    for v in 0..nv as u32 {
+        parent[v as usize] = root(&mut parent, v);
+    }
+    // an unreferenced vertex is a root of its own that no face names: it keeps u32::MAX
     let mut of_root = vec![u32::MAX; nv];
     let mut count = 0usize;
     for f in mesh.faces() {
-        let root = uf.find(f[0]).0 as usize;
-        if of_root[root] == u32::MAX {
-            of_root[root] = count as u32;
+        let r = parent[f[0] as usize] as usize;
+        if of_root[r] == u32::MAX {
+            of_root[r] = count as u32;
             count += 1;
         }
     }
-    let mut comp = vec![u32::MAX; nv];
-    for f in mesh.faces() {
-        for &v in f {
-            comp[v as usize] = of_root[uf.find(v).0 as usize];
-        }
+    for p in parent.iter_mut() {
+        *p = of_root[*p as usize];
     }
-    (comp, count)
+    (parent, count)
 }
 
 /// Per-component χ, closedness, manifoldness, orientation and genus: one pass over the vertices,
@@ -66,12 +85,15 @@ pub(super) fn components(mesh: &TriangleMesh, d: &Defects<'_>, comp: &[u32], cou
     let bad_orient = marks(mesh.n_edges(), d.inconsistent_edges.iter().copied());
     let (mut chi, mut closed, mut manifold, mut oriented) =
         (vec![0i64; count], vec![true; count], vec![true; count], vec![true; count]);
-    let mut comp_faces: Vec<Vec<u32>> = vec![Vec::new(); count];
     for (fi, f) in faces.iter().enumerate() {
         let c = comp[f[0] as usize] as usize;
-        comp_faces[c].push(fi as u32);
         chi[c] += 1;
         manifold[c] &= !bad_face[fi];
+    }
+    // chi holds the face counts now: each list gets its size up front
+    let mut comp_faces: Vec<Vec<u32>> = chi.iter().map(|&n| Vec::with_capacity(n as usize)).collect();
+    for (fi, f) in faces.iter().enumerate() {
+        comp_faces[comp[f[0] as usize] as usize].push(fi as u32);
     }
     for (v, &c) in comp.iter().enumerate() {
         if c != u32::MAX {
@@ -79,10 +101,11 @@ pub(super) fn components(mesh: &TriangleMesh, d: &Defects<'_>, comp: &[u32], cou
             manifold[c as usize] &= !nm_vertex[v];
         }
     }
+    let ef = mesh.edge_face_lists();
     for (e, &[t, _]) in mesh.edges().iter().enumerate() {
         let c = comp[t as usize] as usize;
         chi[c] -= 1;
-        closed[c] &= mesh.edge_faces(e).len() != 1;
+        closed[c] &= ef.count(e) != 1;
         manifold[c] &= !nm_edge[e];
         oriented[c] &= !bad_orient[e];
     }

@@ -17,69 +17,61 @@ pub(super) fn degenerate_faces(mesh: &TriangleMesh, positions: Option<&[[f64; 3]
             norm(cross(sub(b, a), sub(c, a))) <= 1e-12 * l2
         })
     };
-    (0..mesh.n_faces() as u32)
-        .filter(|&f| repeats_vertex(&mesh.faces()[f as usize]) || zero_area(&mesh.faces()[f as usize]))
-        .collect()
+    let faces = mesh.faces().iter().enumerate();
+    faces.filter(|(_, f)| repeats_vertex(f) || zero_area(f)).map(|(fi, _)| fi as u32).collect()
+}
+
+/// The vertices of a face in increasing order (its vertex multiset).
+fn sorted_face(f: &[u32; 3]) -> [u32; 3] {
+    let mut k = *f;
+    k.sort_unstable();
+    k
 }
 
 /// `(face, earlier face with the same vertex set)` pairs, the earlier face being the first with
-/// that set. Faces with the same vertex set share their smallest vertex, so the candidates are the
-/// (few) faces around it, in increasing order: no hashing.
+/// that set. Faces with the same vertex multiset have the same vertex pairs, so all of them are on
+/// the edge of the face's first halfedge: the candidates are that edge's (few) faces, in increasing
+/// order, up to the face itself. No hashing.
 pub(super) fn duplicate_faces(mesh: &TriangleMesh) -> Vec<(u32, u32)> {
-    let key = |f: &[u32; 3]| {
-        let mut k = *f;
-        k.sort_unstable();
-        k
-    };
-    let faces = mesh.faces();
+    let (faces, ef) = (mesh.faces(), mesh.edge_face_lists());
     let mut out = Vec::new();
-    for (fi, f) in faces.iter().enumerate() {
-        let k = key(f);
-        let first = mesh.vertex_faces(k[0] as usize).iter().copied().find(|&g| key(&faces[g as usize]) == k);
-        if let Some(g) = first.filter(|&g| g as usize != fi) {
+    for (fi, (f, fe)) in faces.iter().zip(mesh.face_edges()).enumerate() {
+        let k = sorted_face(f);
+        let mut earlier = ef.get(fe[0].0 as usize).iter().take_while(|&&g| (g as usize) < fi);
+        if let Some(&g) = earlier.find(|&&g| sorted_face(&faces[g as usize]) == k) {
             out.push((fi as u32, g));
         }
     }
     out
 }
 
-/// (edges with more than two faces, edges traversed twice in the same direction).
+/// (edges with more than two faces, edges traversed twice in the same direction). The halfedges
+/// of all faces are counted per edge and direction in one pass (counts saturate at 2).
 pub(super) fn bad_edges(mesh: &TriangleMesh) -> (Vec<u32>, Vec<u32>) {
-    let mut non_manifold = Vec::new();
-    let mut inconsistent = Vec::new();
-    for e in 0..mesh.n_edges() {
-        let ef = mesh.edge_faces(e);
-        if ef.len() > 2 {
-            non_manifold.push(e as u32);
-        }
-        let (mut plus, mut minus) = (0, 0);
-        for &f in ef {
-            for &(e2, s) in &mesh.face_edges()[f as usize] {
-                if e2 as usize == e {
-                    if s > 0 {
-                        plus += 1
-                    } else {
-                        minus += 1
-                    }
-                }
-            }
-        }
-        if plus > 1 || minus > 1 {
-            inconsistent.push(e as u32);
-        }
+    let mut uses = vec![[0u8; 2]; mesh.n_edges()];
+    for &(e, s) in mesh.face_edges().iter().flatten() {
+        let u = &mut uses[e as usize][usize::from(s < 0)];
+        *u = (*u + 1).min(2);
     }
+    let ef = mesh.edge_face_lists();
+    let non_manifold = (0..mesh.n_edges() as u32).filter(|&e| ef.count(e as usize) > 2).collect();
+    let inconsistent = (0..mesh.n_edges() as u32).filter(|&e| uses[e as usize].contains(&2)).collect();
     (non_manifold, inconsistent)
 }
 
-/// Referenced vertices whose link is not one cycle or one simple path.
-pub(super) fn non_manifold_vertices(mesh: &TriangleMesh, referenced: &[bool]) -> Vec<u32> {
+/// Referenced vertices (`comp[v]` set: [`super::components::vertex_components`]) whose link is not
+/// one cycle or one simple path: by walking each vertex's fan ([`super::fans`]), with the test on
+/// the gathered link for the vertices where the walk cannot decide.
+pub(super) fn non_manifold_vertices(mesh: &TriangleMesh, comp: &[u32]) -> Vec<u32> {
+    let fans = super::fans::Fans::new(mesh);
     let mut scratch = LinkScratch::default();
-    (0..mesh.n_vertices() as u32).filter(|&v| referenced[v as usize] && !scratch.is_manifold(mesh, v)).collect()
+    let referenced = (0..mesh.n_vertices() as u32).filter(|&v| comp[v as usize] != u32::MAX);
+    referenced.filter(|&v| !fans.is_manifold(v).unwrap_or_else(|| scratch.is_manifold(mesh, v))).collect()
 }
 
 /// Buffers reused from vertex to vertex by the link test.
 #[derive(Default)]
-struct LinkScratch {
+pub(super) struct LinkScratch {
     link: Vec<(u32, u32)>,
     /// Link edges reached so far, and a reached flag per link edge.
     nodes: Vec<u32>,
@@ -88,7 +80,7 @@ struct LinkScratch {
 
 impl LinkScratch {
     /// Link of `v`: one cycle or one simple path (module docs).
-    fn is_manifold(&mut self, mesh: &TriangleMesh, v: u32) -> bool {
+    pub(super) fn is_manifold(&mut self, mesh: &TriangleMesh, v: u32) -> bool {
         self.link.clear();
         for &f in mesh.vertex_faces(v as usize) {
             let t = mesh.faces()[f as usize];
@@ -161,6 +153,30 @@ fn link_is_manifold_sorted(link: &[(u32, u32)]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The duplicates and bad edges by their definitions: candidates around the smallest vertex,
+    /// and per edge the directions of its faces' halfedges.
+    #[test]
+    fn duplicates_and_bad_edges_match_their_definitions() {
+        for m in super::super::fans::tests::broken_meshes() {
+            let mut dup = Vec::new();
+            for (fi, f) in m.faces().iter().enumerate() {
+                let k = sorted_face(f);
+                let first = m.vertex_faces(k[0] as usize).iter().find(|&&g| sorted_face(&m.faces()[g as usize]) == k);
+                dup.extend(first.filter(|&&g| g as usize != fi).map(|&g| (fi as u32, g)));
+            }
+            assert_eq!(duplicate_faces(&m), dup);
+            let (mut nm, mut inc) = (Vec::new(), Vec::new());
+            for e in 0..m.n_edges() {
+                let ef = m.edge_faces(e);
+                let sides = ef.iter().flat_map(|&f| m.face_edges()[f as usize]).filter(|x| x.0 as usize == e);
+                let plus = sides.clone().filter(|x| x.1 > 0).count();
+                nm.extend((ef.len() > 2).then_some(e as u32));
+                inc.extend((plus > 1 || sides.count() - plus > 1).then_some(e as u32));
+            }
+            assert_eq!(bad_edges(&m), (nm, inc));
+        }
+    }
 
     #[test]
     fn small_and_large_link_tests_agree() {

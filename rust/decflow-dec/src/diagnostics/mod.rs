@@ -31,6 +31,7 @@
 mod boundary;
 mod components;
 mod defects;
+mod fans;
 pub mod report;
 
 pub use report::{MeshReport, Problem, ProblemKind};
@@ -110,12 +111,14 @@ pub struct MeshInfo {
 /// faces). Never fails; invalid positions are ignored for the area test.
 pub fn diagnose(mesh: &TriangleMesh, positions: Option<&[[f64; 3]]>) -> MeshInfo {
     let positions = positions.filter(|p| crate::geometry::validate(mesh, p).is_ok());
-    let referenced = mesh.vertex_flags().referenced;
-    let unreferenced_vertices: Vec<u32> = (0..mesh.n_vertices() as u32).filter(|&v| !referenced[v as usize]).collect();
+    // the component of each vertex; u32::MAX marks the unreferenced ones
+    let (comp, count) = components::vertex_components(mesh);
+    let unreferenced_vertices: Vec<u32> =
+        (0..mesh.n_vertices() as u32).filter(|&v| comp[v as usize] == u32::MAX).collect();
     let degenerate_faces = defects::degenerate_faces(mesh, positions);
     let duplicate_faces = defects::duplicate_faces(mesh);
     let (non_manifold_edges, inconsistent_edges) = defects::bad_edges(mesh);
-    let non_manifold_vertices = defects::non_manifold_vertices(mesh, &referenced);
+    let non_manifold_vertices = defects::non_manifold_vertices(mesh, &comp);
     let (boundary_loops, boundary_touch_vertices) = boundary::boundary_loops(mesh);
     let defects = components::Defects {
         duplicate_faces: &duplicate_faces,
@@ -124,7 +127,6 @@ pub fn diagnose(mesh: &TriangleMesh, positions: Option<&[[f64; 3]]>) -> MeshInfo
         non_manifold_vertices: &non_manifold_vertices,
         inconsistent_edges: &inconsistent_edges,
     };
-    let (comp, count) = components::vertex_components(mesh);
     let components = components::components(mesh, &defects, &comp, count);
     let repeats = mesh.faces().iter().any(defects::repeats_vertex);
     let clean = non_manifold_edges.is_empty() && duplicate_faces.is_empty() && !repeats;
