@@ -25,10 +25,13 @@ pub struct Mesh {
 #[wasm_bindgen]
 impl Mesh {
     /// Parse OBJ bytes (a file's contents). Throws `OBJ line N: …` (code `bad-obj`) on malformed input.
-    /// Builds the connectivity too; the diagnostics wait for [`Mesh::info_json`].
+    /// Builds the connectivity too; the diagnostics wait for [`Mesh::info_json`]. The bytes are
+    /// taken (the copy in WASM memory) and freed once read, so that the connectivity's buffers
+    /// reuse that memory instead of growing it.
     #[wasm_bindgen(js_name = fromObjBytes)]
-    pub fn from_obj_bytes(bytes: &[u8]) -> Result<Mesh, JsValue> {
-        let data = obj::read_obj(bytes).map_err(coded)?;
+    pub fn from_obj_bytes(bytes: Vec<u8>) -> Result<Mesh, JsValue> {
+        let data = obj::read_obj(&bytes).map_err(coded)?;
+        drop(bytes);
         let source = SourceInfo::from_obj(&data);
         let (mesh, positions, tex) = data.into_mesh().map_err(coded)?;
         Ok(Mesh { mesh, positions, source, tex })

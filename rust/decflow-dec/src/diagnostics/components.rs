@@ -16,14 +16,6 @@ pub(super) struct Defects<'a> {
     pub inconsistent_edges: &'a [u32],
 }
 
-fn marks(n: usize, items: impl Iterator<Item = u32>) -> Vec<bool> {
-    let mut b = vec![false; n];
-    for i in items {
-        b[i as usize] = true;
-    }
-    b
-}
-
 /// Root of `x` in the forest `parent`, halving the path on the way.
 fn root(parent: &mut [u32], mut x: u32) -> u32 {
     while parent[x as usize] != x {
@@ -70,44 +62,58 @@ pub(super) fn vertex_components(mesh: &TriangleMesh) -> (Vec<u32>, usize) {
     (parent, count)
 }
 
-/// Per-component χ, closedness, manifoldness, orientation and genus: one pass over the vertices,
-/// edges and faces each, using the component of each vertex (no sorting, no hashing).
-pub(super) fn components(mesh: &TriangleMesh, d: &Defects<'_>, comp: &[u32], count: usize) -> Vec<ComponentInfo> {
+/// Per-component χ = V − E + F and faces: with one component the mesh's counts and all faces,
+/// else one pass over the vertices, edges and faces each, using the component of each vertex.
+fn euler_and_faces(mesh: &TriangleMesh, comp: &[u32], count: usize) -> (Vec<i64>, Vec<Vec<u32>>) {
     let faces = mesh.faces();
-    let mut bad_face = marks(mesh.n_faces(), d.duplicate_faces.iter().map(|&(f, _)| f));
-    for &f in d.degenerate_faces {
-        if repeats_vertex(&faces[f as usize]) {
-            bad_face[f as usize] = true;
-        }
+    if count == 1 {
+        let referenced = comp.iter().filter(|&&c| c != u32::MAX).count();
+        let chi = referenced as i64 - mesh.n_edges() as i64 + faces.len() as i64;
+        return (vec![chi], vec![(0..faces.len() as u32).collect()]);
     }
-    let nm_edge = marks(mesh.n_edges(), d.non_manifold_edges.iter().copied());
-    let nm_vertex = marks(mesh.n_vertices(), d.non_manifold_vertices.iter().copied());
-    let bad_orient = marks(mesh.n_edges(), d.inconsistent_edges.iter().copied());
-    let (mut chi, mut closed, mut manifold, mut oriented) =
-        (vec![0i64; count], vec![true; count], vec![true; count], vec![true; count]);
-    for (fi, f) in faces.iter().enumerate() {
-        let c = comp[f[0] as usize] as usize;
-        chi[c] += 1;
-        manifold[c] &= !bad_face[fi];
+    let mut chi = vec![0i64; count];
+    for f in faces {
+        chi[comp[f[0] as usize] as usize] += 1;
     }
     // chi holds the face counts now: each list gets its size up front
     let mut comp_faces: Vec<Vec<u32>> = chi.iter().map(|&n| Vec::with_capacity(n as usize)).collect();
     for (fi, f) in faces.iter().enumerate() {
         comp_faces[comp[f[0] as usize] as usize].push(fi as u32);
     }
-    for (v, &c) in comp.iter().enumerate() {
-        if c != u32::MAX {
-            chi[c as usize] += 1;
-            manifold[c as usize] &= !nm_vertex[v];
-        }
+    for &c in comp.iter().filter(|&&c| c != u32::MAX) {
+        chi[c as usize] += 1;
+    }
+    for &[t, _] in mesh.edges() {
+        chi[comp[t as usize] as usize] -= 1;
+    }
+    (chi, comp_faces)
+}
+
+/// Per-component χ, closedness, manifoldness, orientation and genus, using the component of each
+/// vertex: each defect clears the flag of its component, each boundary edge the closedness of its
+/// own (no sorting, no hashing).
+pub(super) fn components(mesh: &TriangleMesh, d: &Defects<'_>, comp: &[u32], count: usize) -> Vec<ComponentInfo> {
+    let (faces, edges) = (mesh.faces(), mesh.edges());
+    let of_face = |f: u32| comp[faces[f as usize][0] as usize] as usize;
+    let of_edge = |e: u32| comp[edges[e as usize][0] as usize] as usize;
+    let (chi, comp_faces) = euler_and_faces(mesh, comp, count);
+    let (mut closed, mut manifold, mut oriented) = (vec![true; count], vec![true; count], vec![true; count]);
+    let repeating = d.degenerate_faces.iter().filter(|&&f| repeats_vertex(&faces[f as usize]));
+    for f in d.duplicate_faces.iter().map(|&(f, _)| f).chain(repeating.copied()) {
+        manifold[of_face(f)] = false;
+    }
+    for &e in d.non_manifold_edges {
+        manifold[of_edge(e)] = false;
+    }
+    for &v in d.non_manifold_vertices {
+        manifold[comp[v as usize] as usize] = false;
+    }
+    for &e in d.inconsistent_edges {
+        oriented[of_edge(e)] = false;
     }
     let ef = mesh.edge_face_lists();
-    for (e, &[t, _]) in mesh.edges().iter().enumerate() {
-        let c = comp[t as usize] as usize;
-        chi[c] -= 1;
-        closed[c] &= ef.count(e) != 1;
-        manifold[c] &= !nm_edge[e];
-        oriented[c] &= !bad_orient[e];
+    for e in (0..edges.len() as u32).filter(|&e| ef.count(e as usize) == 1) {
+        closed[of_edge(e)] = false;
     }
     comp_faces
         .into_iter()

@@ -8,12 +8,21 @@ pub(super) fn repeats_vertex(f: &[u32; 3]) -> bool {
     f[0] == f[1] || f[1] == f[2] || f[0] == f[2]
 }
 
+/// `f64::max` (a NaN loses) as comparisons: in WASM `max` is a call to `fmax`.
+fn larger(a: f64, b: f64) -> f64 {
+    if a >= b || b.is_nan() {
+        a
+    } else {
+        b
+    }
+}
+
 /// Faces repeating a vertex, or (with positions) of zero area: 2A ≤ 1e-12 · (longest side)².
 pub(super) fn degenerate_faces(mesh: &TriangleMesh, positions: Option<&[[f64; 3]]>) -> Vec<u32> {
     let zero_area = |f: &[u32; 3]| {
         positions.is_some_and(|p| {
             let [a, b, c] = [p[f[0] as usize], p[f[1] as usize], p[f[2] as usize]];
-            let l2 = norm2(sub(b, a)).max(norm2(sub(c, b))).max(norm2(sub(a, c)));
+            let l2 = larger(larger(norm2(sub(b, a)), norm2(sub(c, b))), norm2(sub(a, c)));
             norm(cross(sub(b, a), sub(c, a))) <= 1e-12 * l2
         })
     };
