@@ -30,11 +30,12 @@ pub(super) fn degenerate_faces(mesh: &TriangleMesh, positions: Option<&[[f64; 3]
     faces.filter(|(_, f)| repeats_vertex(f) || zero_area(f)).map(|(fi, _)| fi as u32).collect()
 }
 
-/// The vertices of a face in increasing order (its vertex multiset).
+/// The vertices of a face in increasing order (its vertex multiset), by three compare-exchanges.
 fn sorted_face(f: &[u32; 3]) -> [u32; 3] {
-    let mut k = *f;
-    k.sort_unstable();
-    k
+    let [a, b, c] = *f;
+    let (a, b) = (a.min(b), a.max(b));
+    let (b, c) = (b.min(c), b.max(c));
+    [a.min(b), a.max(b), c]
 }
 
 /// `(face, earlier face with the same vertex set)` pairs, the earlier face being the first with
@@ -45,8 +46,11 @@ pub(super) fn duplicate_faces(mesh: &TriangleMesh) -> Vec<(u32, u32)> {
     let (faces, ef) = (mesh.faces(), mesh.edge_face_lists());
     let mut out = Vec::new();
     for (fi, (f, fe)) in faces.iter().zip(mesh.face_edges()).enumerate() {
+        let mut earlier = ef.get(fe[0].0 as usize).iter().take_while(|&&g| (g as usize) < fi).peekable();
+        if earlier.peek().is_none() {
+            continue; // the face comes first on its edge: no earlier face can share its vertices
+        }
         let k = sorted_face(f);
-        let mut earlier = ef.get(fe[0].0 as usize).iter().take_while(|&&g| (g as usize) < fi);
         if let Some(&g) = earlier.find(|&&g| sorted_face(&faces[g as usize]) == k) {
             out.push((fi as u32, g));
         }
@@ -168,10 +172,16 @@ mod tests {
     #[test]
     fn duplicates_and_bad_edges_match_their_definitions() {
         for m in super::super::fans::tests::broken_meshes() {
+            let key = |f: &[u32; 3]| {
+                let mut k = *f;
+                k.sort_unstable();
+                k
+            };
             let mut dup = Vec::new();
             for (fi, f) in m.faces().iter().enumerate() {
-                let k = sorted_face(f);
-                let first = m.vertex_faces(k[0] as usize).iter().find(|&&g| sorted_face(&m.faces()[g as usize]) == k);
+                let k = key(f);
+                assert_eq!(sorted_face(f), k);
+                let first = m.vertex_faces(k[0] as usize).iter().find(|&&g| key(&m.faces()[g as usize]) == k);
                 dup.extend(first.filter(|&&g| g as usize != fi).map(|&g| (fi as u32, g)));
             }
             assert_eq!(duplicate_faces(&m), dup);
