@@ -1,12 +1,13 @@
 // File input for CLI commands: read a file or fail with a message that names it.
-import { readFileSync, statSync, writeFileSync } from 'node:fs';
+import { closeSync, openSync, readFileSync, readSync, statSync, writeFileSync } from 'node:fs';
 
 /** Same limit as the kernels' OBJ reader (decflow_dec::obj::MAX_BYTES), checked before reading. */
 export const MAX_INPUT_BYTES = 256 * 1024 * 1024;
-import { CliError, guard } from './wasm.mjs';
+import { CliError, guard, kernelMemory } from './wasm.mjs';
 
-/** @param {string | undefined} path @param {string} what */
-export function readInput(path, what) {
+/** The size of the file at `path`, checked against the limit; errors name the file.
+ * @param {string | undefined} path @param {string} what */
+function inputSize(path, what) {
   if (!path) throw new CliError(`missing input: give the ${what} file`, 2);
   let size;
   try {
@@ -17,6 +18,12 @@ export function readInput(path, what) {
   if (size > MAX_INPUT_BYTES) {
     throw new CliError(`${path}: the file is ${Math.round(size / 2 ** 20)} MB; the limit is ${MAX_INPUT_BYTES / 2 ** 20} MB`);
   }
+  return size;
+}
+
+/** @param {string | undefined} path @param {string} what */
+export function readInput(path, what) {
+  inputSize(path, what);
   try {
     return readFileSync(path);
   } catch (e) {
@@ -24,11 +31,43 @@ export function readInput(path, what) {
   }
 }
 
-/** Load an OBJ mesh through the kernels; parse errors name the file and the line. */
-export function loadMesh(k, path) {
-  const bytes = readInput(path, 'OBJ mesh');
+/**
+ * The `size` bytes of the file at `path` read straight into a new `ObjBuffer` in the kernels'
+ * memory (no JS buffer of the file, no copy of it into WASM), or undefined when the file is no
+ * longer `size` bytes long (then it is read whole, as `readInput` does). Errors as `readInput`'s.
+ */
+function readIntoKernels(k, path, size) {
+  const memory = kernelMemory();
+  if (!memory || !k.ObjBuffer) return undefined;
+  const buf = new k.ObjBuffer(size);
+  let whole = false;
   try {
-    return guard(k, 'reading the mesh', () => k.Mesh.fromObjBytes(bytes));
+    const fd = openSync(path, 'r');
+    try {
+      // the view is made after the allocation (which may grow the memory) and used before any other kernel call
+      const view = new Uint8Array(memory.buffer, buf.ptr, size);
+      let at = 0;
+      for (let n = 1; at < size && n > 0; at += n) n = readSync(fd, view, at, size - at, at);
+      whole = at === size && readSync(fd, new Uint8Array(1), 0, 1, size) === 0;
+    } finally {
+      closeSync(fd);
+    }
+  } catch (e) {
+    buf.free();
+    throw new CliError(`${path}: cannot read (${e.code ?? e.message})`);
+  }
+  if (whole) return buf;
+  buf.free();
+  return undefined;
+}
+
+/** Load an OBJ mesh through the kernels; parse errors name the file and the line. The file goes
+ * straight into the kernels' memory (`readIntoKernels`). */
+export function loadMesh(k, path) {
+  const buf = readIntoKernels(k, path, inputSize(path, 'OBJ mesh'));
+  const bytes = buf ? undefined : readInput(path, 'OBJ mesh');
+  try {
+    return guard(k, 'reading the mesh', () => (buf ? k.Mesh.fromObjBuffer(buf) : k.Mesh.fromObjBytes(bytes)));
   } catch (e) {
     throw new CliError(`${path}: ${e.message}`);
   }

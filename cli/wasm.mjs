@@ -38,6 +38,14 @@ export function compileEagerly() {
   eager = true;
 }
 
+/** The kernels' WASM memory once `loadKernels` has run (cli/io.mjs reads OBJ files straight into it). */
+let memory;
+
+/** @returns {WebAssembly.Memory | undefined} */
+export function kernelMemory() {
+  return memory;
+}
+
 /** @returns {Promise<typeof import('../web/pkg/kernels/decflow_wasm.js')>} */
 export async function loadKernels() {
   const wasm = join(PKG, 'decflow_wasm_bg.wasm');
@@ -46,7 +54,7 @@ export async function loadKernels() {
   }
   const k = await import(join(PKG, 'decflow_wasm.js'));
   if (eager) setFlagsFromString('--no-liftoff'); // before the module is compiled (`eagerCompile`)
-  k.initSync({ module: readFileSync(wasm) });
+  memory = k.initSync({ module: readFileSync(wasm) }).memory;
   return k;
 }
 

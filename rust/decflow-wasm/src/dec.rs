@@ -22,6 +22,29 @@ pub struct Mesh {
     tex: Option<TexCoords>,
 }
 
+/// Zeroed bytes in WASM memory for JS to fill in place (a file read straight into them, at
+/// [`ObjBuffer::ptr`]) before [`Mesh::from_obj_buffer`]: the file is not copied into WASM memory
+/// from a JS buffer of its own.
+#[wasm_bindgen]
+pub struct ObjBuffer {
+    bytes: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl ObjBuffer {
+    /// `len` zero bytes.
+    #[wasm_bindgen(constructor)]
+    pub fn new(len: usize) -> ObjBuffer {
+        ObjBuffer { bytes: vec![0; len] }
+    }
+
+    /// Where the bytes start in WASM memory (a byte offset into its buffer).
+    #[wasm_bindgen(getter)]
+    pub fn ptr(&self) -> usize {
+        self.bytes.as_ptr() as usize
+    }
+}
+
 #[wasm_bindgen]
 impl Mesh {
     /// Parse OBJ bytes (a file's contents). Throws `OBJ line N: …` (code `bad-obj`) on malformed input.
@@ -35,6 +58,12 @@ impl Mesh {
         let source = SourceInfo::from_obj(&data);
         let (mesh, positions, tex) = data.into_mesh().map_err(coded)?;
         Ok(Mesh { mesh, positions, source, tex })
+    }
+
+    /// [`Mesh::from_obj_bytes`] on the bytes of an [`ObjBuffer`] (taken: the buffer is used up).
+    #[wasm_bindgen(js_name = fromObjBuffer)]
+    pub fn from_obj_buffer(buffer: ObjBuffer) -> Result<Mesh, JsValue> {
+        Mesh::from_obj_bytes(buffer.bytes)
     }
 
     /// A mesh from flat positions (xyz) and triangles.
