@@ -19,16 +19,48 @@ pub struct Mesh {
     tex: Option<TexCoords>,
 }
 
+/// Zeroed bytes in WASM memory for JS to fill in place (a file read straight into them, at
+/// [`ObjBuffer::ptr`]) before [`Mesh::from_obj_buffer`]: the file is not copied into WASM memory
+/// from a JS buffer of its own.
+#[wasm_bindgen]
+pub struct ObjBuffer {
+    bytes: Vec<u8>,
+}
+
+#[wasm_bindgen]
+impl ObjBuffer {
+    /// `len` zero bytes.
+    #[wasm_bindgen(constructor)]
+    pub fn new(len: usize) -> ObjBuffer {
+        ObjBuffer { bytes: vec![0; len] }
+    }
+
+    /// Where the bytes start in WASM memory (a byte offset into its buffer).
+    #[wasm_bindgen(getter)]
+    pub fn ptr(&self) -> usize {
+        self.bytes.as_ptr() as usize
+    }
+}
+
 #[wasm_bindgen]
 impl Mesh {
     /// Parse OBJ bytes (a file's contents). Throws `OBJ line N: …` (code `bad-obj`) on malformed input.
-    /// Builds the connectivity too; the diagnostics wait for [`Mesh::info_json`].
+    /// Builds the connectivity too; the diagnostics wait for [`Mesh::info_json`]. The bytes are
+    /// taken (the copy in WASM memory) and freed once read, so that the connectivity's buffers
+    /// reuse that memory instead of growing it.
     #[wasm_bindgen(js_name = fromObjBytes)]
-    pub fn from_obj_bytes(bytes: &[u8]) -> Result<Mesh, JsValue> {
-        let data = obj::read_obj(bytes).map_err(coded)?;
+    pub fn from_obj_bytes(bytes: Vec<u8>) -> Result<Mesh, JsValue> {
+        let data = obj::read_obj(&bytes).map_err(coded)?;
+        drop(bytes);
         let source = SourceInfo::from_obj(&data);
         let (mesh, positions, tex) = data.into_mesh().map_err(coded)?;
         Ok(Mesh { mesh, positions, source, tex })
+    }
+
+    /// [`Mesh::from_obj_bytes`] on the bytes of an [`ObjBuffer`] (taken: the buffer is used up).
+    #[wasm_bindgen(js_name = fromObjBuffer)]
+    pub fn from_obj_buffer(buffer: ObjBuffer) -> Result<Mesh, JsValue> {
+        Mesh::from_obj_bytes(buffer.bytes)
     }
 
     /// A mesh from flat positions (xyz) and triangles.
