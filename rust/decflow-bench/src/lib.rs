@@ -133,6 +133,14 @@ pub static NATIVE_ONLY: &[Case] = &[
         name: "native-big mcf cotan step torus 3226×1613 (5.2M V) t=100h² (direct)",
         setup: || Box::new(cases::native_big::TorusStep::direct(3226, 1613)),
     },
+    Case {
+        name: "native-big mcf cotan step torus 4096×2048 (8.4M V) t=100h² (direct)",
+        setup: || Box::new(cases::native_big::TorusStep::direct(4096, 2048)),
+    },
+    Case {
+        name: "native-big mcf cotan step torus 5120×2560 (13.1M V) t=100h² (direct)",
+        setup: || Box::new(cases::native_big::TorusStep::direct(5120, 2560)),
+    },
 ];
 
 /// One implicit MCF step (cotan, volume normalisation) on the noisy benchmark sphere of `level`,
