@@ -1,21 +1,17 @@
 // The Curves lab's own wasm (web/pkg/curves, rust/decflow-wasm-curves; docs/building.md#build-curves)
 // under Node: it holds the curve flows and none of the mesh kernels, gives the same curves as the
 // full kernels module (the same facade code, decflow-wasm-base), and turns a panic into an Error.
-import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadKernels } from '../../cli/wasm.mjs';
 import { guardWith } from '../../web/wasm/guard';
 import { CURVE_FLOW_NAMES, CURVE_PRESET_NAMES } from '../../web/generated/choices';
-import { ROOT } from './helpers';
+import { loadPkg } from './helpers';
 
-const PKG = join(ROOT, 'web', 'pkg', 'curves');
 type Curves = typeof import('../../web/pkg/curves/decflow_curves.js');
 let c: Curves;
 let k: Awaited<ReturnType<typeof loadKernels>>;
 beforeAll(async () => {
-  c = await import(join(PKG, 'decflow_curves.js'));
-  c.initSync({ module: readFileSync(join(PKG, 'decflow_curves_bg.wasm')) });
+  c = await loadPkg<Curves>('curves', 'decflow_curves');
   k = await loadKernels();
 });
 

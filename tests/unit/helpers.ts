@@ -1,6 +1,6 @@
 // Shared test helpers: run the CLI as a child process; locate ../shared when present.
 import { spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { it } from 'vitest';
 
@@ -30,4 +30,13 @@ export const itWithShared = it.skipIf(!SHARED && !REQUIRE_SHARED);
 export function sharedPath(...parts: string[]): string {
   if (!SHARED) throw new Error(`needs ../shared: ${join(SHARED_DIR, 'meshes')} not found`);
   return join(SHARED, ...parts);
+}
+
+/** A wasm-bindgen module of web/pkg/`dir` (its glue `name`.js and `name`_bg.wasm), instantiated
+ *  synchronously under Node: the per-lab modules (curves, surfaces) beside the full kernels. */
+export async function loadPkg<T extends { initSync(o: { module: Buffer }): unknown }>(dir: string, name: string): Promise<T> {
+  const pkg = join(ROOT, 'web', 'pkg', dir);
+  const m = (await import(join(pkg, `${name}.js`))) as T;
+  m.initSync({ module: readFileSync(join(pkg, `${name}_bg.wasm`)) });
+  return m;
 }

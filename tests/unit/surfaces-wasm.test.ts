@@ -2,20 +2,16 @@
 // docs/building.md#build-surfaces) under Node: it holds the meshes, the OBJ reader and the surface
 // flows and none of the DEC lab, gives the same meshes, reports and flow steps as the full kernels
 // module (the same facade code, decflow-wasm-mesh), and turns bad input and a panic into Errors.
-import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadKernels } from '../../cli/wasm.mjs';
 import { guardWith } from '../../web/wasm/guard';
-import { ROOT } from './helpers';
+import { loadPkg } from './helpers';
 
-const PKG = join(ROOT, 'web', 'pkg', 'surfaces');
 type Surfaces = typeof import('../../web/pkg/surfaces/decflow_surfaces.js');
 let s: Surfaces;
 let k: Awaited<ReturnType<typeof loadKernels>>;
 beforeAll(async () => {
-  s = await import(join(PKG, 'decflow_surfaces.js'));
-  s.initSync({ module: readFileSync(join(PKG, 'decflow_surfaces_bg.wasm')) });
+  s = await loadPkg<Surfaces>('surfaces', 'decflow_surfaces');
   k = await loadKernels();
 });
 
