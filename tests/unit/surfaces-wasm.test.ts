@@ -58,6 +58,23 @@ describe('the surfaces wasm', () => {
       expect(ours, options.flow).toEqual(run(k, options, dt, 3));
     }
   });
+  it("an adaptive step's phases add up to its time, a refused try's tail under `refused`", () => {
+    const mesh = s.exampleSurface('bumpy-blob', 3);
+    const f = new s.SurfaceFlow(mesh.positions, mesh.faces, JSON.stringify({ flow: 'conformal' }));
+    const t0 = performance.now();
+    const r = JSON.parse(f.adaptiveStep(8));
+    const wall = (performance.now() - t0) / 1000;
+    f.free();
+    mesh.free();
+    expect(r.halvings).toBeGreaterThanOrEqual(1);
+    const phases = r.phases as Record<string, number>;
+    expect(phases.refused).toBeGreaterThan(0);
+    for (const p of ['curvature', 'assemble', 'factor', 'eigen', 'edges', 'poisson', 'normalize']) expect(phases[p], p).toBeGreaterThan(0);
+    const sum = Object.values(phases).reduce((a, b) => a + b, 0);
+    // every try's phases are counted (they used to be overwritten by the last try's)
+    expect(sum).toBeLessThanOrEqual(wall);
+    expect(sum).toBeGreaterThan(0.8 * wall);
+  });
   it('reports a malformed OBJ with its line, and a panic as an Error with its message', () => {
     expect(() => s.Mesh.fromObjBytes(new TextEncoder().encode('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n'))).toThrow(/line 4/);
     expect(() => guardWith(s, 'debug', () => s.debugPanic('deliberate surfaces panic'))).toThrow(/debug failed inside the kernels: deliberate surfaces panic/);

@@ -12,6 +12,11 @@ use serde_json::{Map, Value};
 /// Halvings tried before a refusal is final.
 pub const MAX_HALVINGS: u32 = 4;
 
+/// The phase mark sent after a refused try, before the retry: the refused try's time after its
+/// last phase (the check that refused it) goes to this phase, not to the retry's first phase
+/// ([`crate::phases`]).
+pub const REFUSED_PHASE: &str = "refused";
+
 /// A successful adaptive step: the flow's report plus the step that worked.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct AdaptiveReport {
@@ -25,7 +30,8 @@ pub struct AdaptiveReport {
 }
 
 /// One step of `dt` on `flow`, halving it (at most `max_halvings` times) while the refusal says a
-/// smaller step is the fix. `mark` receives the phase marks of every try.
+/// smaller step is the fix. `mark` receives the phase marks of every try, and [`REFUSED_PHASE`]
+/// after each refused one that is retried.
 ///
 /// Errors: the first refusal a smaller step does not fix, or the last one after `max_halvings`
 /// halvings (its message then says which step sizes were tried).
@@ -46,6 +52,7 @@ pub fn adaptive_step<S: SurfaceStepper + ?Sized>(
                 return Ok(AdaptiveReport { report, step_used: step, halvings });
             }
             Err(e) if e.retry_smaller_step && halvings < max_halvings => {
+                mark(REFUSED_PHASE);
                 halvings += 1;
                 step /= 2.0;
             }

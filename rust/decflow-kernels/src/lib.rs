@@ -25,6 +25,7 @@ pub use decflow_solve as solve;
 
 pub mod adaptive;
 pub mod choices;
+pub mod phases;
 pub mod presets;
 pub mod race;
 pub mod surface;

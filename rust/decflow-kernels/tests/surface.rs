@@ -1,6 +1,6 @@
 //! The kernels' surface-flow constructor and the adaptive step.
 
-use decflow_kernels::adaptive::{adaptive_step, MAX_HALVINGS};
+use decflow_kernels::adaptive::{adaptive_step, MAX_HALVINGS, REFUSED_PHASE};
 use decflow_kernels::core::ErrorCode;
 use decflow_kernels::dec::generate::{examples, surfaces};
 use decflow_kernels::surface::{surface_stepper, SurfaceFlowKind, SurfaceOptions};
@@ -52,8 +52,12 @@ fn adaptive_step_halves_a_refused_step_and_reports_it() {
     let e = direct.expect_err("τ = 8 is refused");
     assert!(e.retry_smaller_step, "{e}");
     assert_eq!(flow.positions(), &p[..], "a refusal keeps the mesh");
-    let r = adaptive_step(&mut *flow, 8.0, MAX_HALVINGS, &mut |_| {}).unwrap();
+    let mut marks = Vec::new();
+    let r = adaptive_step(&mut *flow, 8.0, MAX_HALVINGS, &mut |p| marks.push(p)).unwrap();
     assert!(r.halvings >= 1 && r.halvings <= MAX_HALVINGS);
+    // every refused try is closed by its own mark, so its time is not counted as the retry's
+    assert_eq!(marks.iter().filter(|&&p| p == REFUSED_PHASE).count(), r.halvings as usize, "{marks:?}");
+    assert_ne!(marks.last(), Some(&REFUSED_PHASE));
     assert_eq!(r.step_used, 8.0 / 2f64.powi(r.halvings as i32));
     assert_eq!(r.report["tau"], r.step_used);
     // a step that succeeds is not halved

@@ -6,8 +6,9 @@ use crate::error::{coded, js_error, triples};
 use decflow_kernels::adaptive::{adaptive_step, MAX_HALVINGS};
 use decflow_kernels::core::{NamedChoice, SurfaceField, SurfaceStepper};
 use decflow_kernels::dec::TriangleMesh;
+use decflow_kernels::phases::PhaseTimes;
 use decflow_kernels::surface::{surface_stepper, SurfaceOptions};
-use serde_json::{Map, Value};
+use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 /// A surface flow (module docs).
@@ -16,17 +17,14 @@ pub struct SurfaceFlow {
     inner: Box<dyn SurfaceStepper>,
 }
 
-/// Times the phases of `f`'s step and adds them (seconds) to its report as `phases`.
+/// Times the phases of `f`'s step (the kernels' `PhaseTimes`: a phase of several tries gets their
+/// sum) and adds them (seconds) to its report as `phases`.
 fn timed(f: impl FnOnce(&mut dyn FnMut(&'static str)) -> Result<Value, JsValue>) -> Result<String, JsValue> {
-    let mut phases = Map::new();
-    let mut last = crate::error::now_ms();
-    let mut report = f(&mut |phase| {
-        let t = crate::error::now_ms();
-        phases.insert(phase.to_string(), Value::from((t - last) / 1000.0));
-        last = t;
-    })?;
+    let seconds = || crate::error::now_ms() / 1000.0;
+    let mut times = PhaseTimes::new(seconds());
+    let mut report = f(&mut |phase| times.mark(phase, seconds()))?;
     if let Value::Object(m) = &mut report {
-        m.insert("phases".into(), Value::Object(phases));
+        m.insert("phases".into(), times.into_json());
     }
     Ok(report.to_string())
 }

@@ -5,7 +5,8 @@
 
 use decflow_kernels::adaptive::{adaptive_step, MAX_HALVINGS};
 use decflow_kernels::core::SurfaceStepper;
-use serde_json::{Map, Value};
+use decflow_kernels::phases::PhaseTimes;
+use serde_json::Value;
 use std::time::Instant;
 
 /// The reports (the first one the caller's, for the input) and, when a step was refused, why.
@@ -17,13 +18,8 @@ pub struct Run {
 /// One step of `dt` with its phases timed (`phases`, seconds) and `seconds`, the step's wall time.
 fn timed_step(flow: &mut dyn SurfaceStepper, dt: f64, adaptive: bool) -> Result<Value, String> {
     let t0 = Instant::now();
-    let mut phases = Map::new();
-    let mut last = t0;
-    let mut mark = |phase: &'static str| {
-        let t = Instant::now();
-        phases.insert(phase.to_string(), Value::from((t - last).as_secs_f64()));
-        last = t;
-    };
+    let mut times = PhaseTimes::new(0.0);
+    let mut mark = |phase: &'static str| times.mark(phase, t0.elapsed().as_secs_f64());
     let result = if adaptive {
         adaptive_step(flow, dt, MAX_HALVINGS, &mut mark).map(|r| serde_json::to_value(r).expect("reports serialise"))
     } else {
@@ -31,7 +27,7 @@ fn timed_step(flow: &mut dyn SurfaceStepper, dt: f64, adaptive: bool) -> Result<
     };
     let mut report = result.map_err(|e| e.message)?;
     if let Value::Object(m) = &mut report {
-        m.insert("phases".into(), Value::Object(phases));
+        m.insert("phases".into(), times.into_json());
         m.insert("seconds".into(), Value::from(t0.elapsed().as_secs_f64()));
     }
     Ok(report)
